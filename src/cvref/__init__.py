@@ -1,0 +1,25 @@
+"""cvref: a clean-room NumPy reference for classical image formation and processing.
+
+Every operation is cross-checked against OpenCV, scikit-image and colour-science by
+the conformance registry (:mod:`cvref.conformance`, ``cvref conform``).
+
+Subpackages
+-----------
+intensity
+    Point operations: negative, tint, brightness, contrast, gamma, LUT, quantisation.
+quality
+    MSE, RMSE, PSNR.
+compat
+    Drop-in emulations of OpenCV (``compat.opencv``) and scikit-image (``compat.skimage``).
+conformance
+    The registry of (op, oracle, inputs, tolerance), its runner, reports and benchmarks.
+
+``import cvref`` needs NumPy only; no oracle is imported.
+"""
+
+from cvref import intensity, quality
+from cvref._core.errors import DegenerateInputError, ShapeError
+
+__all__ = ["DegenerateInputError", "ShapeError", "__version__", "intensity", "quality"]
+
+__version__ = "0.1.0"

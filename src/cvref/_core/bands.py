@@ -1,0 +1,45 @@
+"""Evaluate float maths in cache-sized row bands.
+
+Processing an image in bands of about 64k elements keeps float64 temporaries in
+cache; on the project's machines that was 2-2.5x faster than whole-image
+temporaries, and it bounds peak memory at a few hundred KiB whatever the image size
+(see the performance notes). Results are identical to the whole-image evaluation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import DTypeLike, NDArray
+
+__all__ = ["BAND_ELEMENTS", "map_rows"]
+
+BAND_ELEMENTS = 1 << 16
+
+
+def map_rows(
+    image: NDArray,
+    formula: Callable[[NDArray[np.float64]], NDArray],
+    dtype: DTypeLike | None = None,
+) -> NDArray:
+    """``formula(image.astype(float64)).astype(dtype)``, band by band of rows.
+
+    Parameters
+    ----------
+    image : (H, W) or (H, W, C) ndarray
+        Input; never modified.
+    formula : callable
+        Maps a float64 block of whole rows, (h, W) or (h, W, C), to values of the
+        same shape; it may work in place on its argument (a private copy).
+    dtype : dtype-like, optional
+        Output dtype (default: the dtype of `image`). Values are cast, not rounded:
+        round inside `formula` for integer outputs.
+    """
+    out = np.empty(image.shape, image.dtype if dtype is None else dtype)
+    per_row = max(1, int(np.prod(image.shape[1:])))
+    rows = max(1, BAND_ELEMENTS // per_row)
+    for start in range(0, image.shape[0], rows):
+        block = image[start : start + rows].astype(np.float64)
+        out[start : start + rows] = formula(block)
+    return out

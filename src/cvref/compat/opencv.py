@@ -1,0 +1,484 @@
+"""OpenCV compatibility profile: the same names, signatures, constants and results.
+
+``from cvref.compat import opencv as cv2`` then ``cv2.LUT(img, lut)`` gives the
+pixels of OpenCV 5.1's ``cv2.LUT``, bit for bit, on the supported inputs; every
+function is a conformance entry ``<name>/opencv``.
+
+Supported depths: uint8, uint16, float32 and float64 arrays (OpenCV's 8U, 16U,
+32F, 64F), channels last. Outputs are returned; a `dst` of the output's shape and
+dtype is filled in place and returned (pixels outside a `mask` keep its values),
+as OpenCV does.
+
+What OpenCV 5.1 does differently from the cvref core, and this profile reproduces
+(each fact measured on the installed wheel, x86-64 with AVX-512 and FMA):
+
+- Conversions (``convertScaleAbs``, ``normalize``, ``addWeighted``) work in float32
+  with fused multiply-adds (:mod:`cvref._core.fma`); a few paths switch to float64
+  or to an unfused order for rows shorter than the SIMD width (16 or 32 elements).
+  A C-contiguous array, or a view OpenCV has to copy (``x[:, ::2]``), is one row;
+  a view of whole contiguous rows (``x[:, :w]``) is processed row by row.
+- Integer results are rounded half to even and saturated; NaN becomes the dtype's
+  maximum (255 for uint8), not 0.
+- A Python number as the second operand of ``add``/``subtract``/``multiply``
+  applies to every channel; a tuple gives one value per channel, missing ones 0.
+- ``PSNR`` adds ``DBL_EPSILON`` to the root of the MSE: identical images give
+  361.20 dB, not infinity.
+
+Not emulated (a clear error instead of a different answer): integer types other
+than uint8/uint16, NaN in ``normalize`` (OpenCV's result depends on its position),
+a (1, 1) array combined with a scalar (OpenCV 5.1 returns a (4, 1) array).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from cvref._core.dtypes import SUPPORTED_DTYPES
+from cvref._core.errors import ShapeError
+from cvref._core.fma import fma32, fma64
+from cvref._core.validate import check_array, check_image, check_real
+from cvref.intensity import apply_lut
+
+__all__ = [
+    "CV_8U",
+    "CV_16U",
+    "CV_32F",
+    "CV_64F",
+    "LUT",
+    "NORM_INF",
+    "NORM_L1",
+    "NORM_L2",
+    "NORM_MINMAX",
+    "PSNR",
+    "add",
+    "addWeighted",
+    "bitwise_not",
+    "convertScaleAbs",
+    "multiply",
+    "normalize",
+    "subtract",
+]
+
+# OpenCV's constants, same values.
+NORM_INF = 1
+NORM_L1 = 2
+NORM_L2 = 4
+NORM_MINMAX = 32
+CV_8U = 0
+CV_16U = 2
+CV_32F = 5
+CV_64F = 6
+
+_DEPTHS = {
+    CV_8U: np.dtype(np.uint8),
+    CV_16U: np.dtype(np.uint16),
+    CV_32F: np.dtype(np.float32),
+    CV_64F: np.dtype(np.float64),
+}
+_DBL_EPSILON = float(np.finfo(np.float64).eps)
+_F32, _F64 = np.dtype(np.float32), np.dtype(np.float64)
+#: Rows shorter than this take OpenCV's scalar loop (AVX-512 build: 16 doubles).
+_SIMD_F64 = 16
+_SIMD_F32 = 32
+
+
+def _image(src: ArrayLike, name: str = "src") -> NDArray:
+    return check_image(src, name, dtypes=SUPPORTED_DTYPES)
+
+
+def _depth(dtype: int | None, default: np.dtype) -> np.dtype:
+    if dtype is None or dtype < 0:
+        return default
+    depth = dtype & 7  # CV_8UC3 and friends: only the depth counts
+    if depth not in _DEPTHS:
+        raise TypeError(f"dtype must be -1, CV_8U, CV_16U, CV_32F or CV_64F, got {dtype}")
+    return _DEPTHS[depth]
+
+
+def _row_length(x: NDArray) -> int:
+    """Elements per row as OpenCV's kernels see them."""
+    per_row = x.shape[1] * (x.shape[2] if x.ndim == 3 else 1)
+    packed = x.strides[-1] == x.itemsize and (
+        x.ndim == 2 or x.strides[1] == x.itemsize * x.shape[2]
+    )
+    if x.flags.c_contiguous or not packed or x.shape[0] == 1:
+        return x.size
+    return per_row
+
+
+def _saturate(values: NDArray, depth: np.dtype) -> NDArray:
+    """OpenCV's ``saturate_cast``: round half to even, clip, NaN to the maximum."""
+    if depth.kind == "f":
+        return np.asarray(values).astype(depth)
+    info = np.iinfo(depth)
+    v = np.rint(values)
+    v = np.where(np.isnan(v), info.max, np.clip(v, info.min, info.max))
+    return v.astype(depth)
+
+
+def _mask(mask: ArrayLike | None, img: NDArray) -> NDArray | None:
+    if mask is None:
+        return None
+    m = check_array(mask, "mask", dtypes=(np.uint8, np.bool_), ndim=2)
+    if m.shape != img.shape[:2]:
+        raise ShapeError(
+            f"mask must have shape {img.shape[:2]} (the image's rows and columns), got {m.shape}"
+        )
+    return m.astype(bool)
+
+
+def _finish(out: NDArray, dst: Any, mask: NDArray | None) -> NDArray:
+    """Return `out`, written into `dst` when it matches, honouring `mask`."""
+    reuse = isinstance(dst, np.ndarray) and dst.shape == out.shape and dst.dtype == out.dtype
+    if mask is None:
+        if reuse:
+            dst[...] = out
+            return dst
+        return out
+    sel = mask if out.ndim == 2 else mask[..., None]
+    if reuse:
+        np.copyto(dst, out, where=np.broadcast_to(sel, out.shape))
+        return dst
+    return np.where(sel, out, out.dtype.type(0))
+
+
+def LUT(src: ArrayLike, lut: ArrayLike, dst: NDArray | None = None) -> NDArray:
+    """``cv2.LUT``: ``dst = lut[src]``.
+
+    Parameters
+    ----------
+    src : (H, W) or (H, W, C) ndarray of uint8 (or uint16 with a 65536-entry table)
+        Indices.
+    lut : ndarray of uint8, uint16, float32 or float64
+        256 (or 65536) elements in any 1- or 2-D shape, e.g. (256,), (1, 256),
+        (16, 16); or (1, 256, C) / (256, 1, C) for one table per channel.
+    dst : ndarray, optional
+        Filled when it has the output's shape and dtype.
+
+    Returns
+    -------
+    ndarray, shape of `src` ((H, W, 1) gives (H, W)), dtype of `lut`
+    """
+    img = check_image(src, "src", dtypes=(np.uint8, np.uint16))
+    table = check_array(lut, "lut", dtypes=SUPPORTED_DTYPES)
+    if img.ndim == 3 and img.shape[2] == 1:
+        img = img[..., 0]
+    channels = 1 if img.ndim == 2 else img.shape[2]
+    lut_channels = table.shape[2] if table.ndim == 3 else 1
+    levels = 256 if img.dtype == np.uint8 else 65536
+    if table.size != levels * lut_channels or lut_channels not in (1, channels):
+        raise ShapeError(
+            f"lut must hold {levels} entries, one channel or {channels} (shape (1, {levels}, "
+            f"{channels})), for a {img.dtype} src with {channels} channel(s); "
+            f"got shape {table.shape}"
+        )
+    table = table.reshape(levels) if lut_channels == 1 else table.reshape(levels, channels)
+    return _finish(apply_lut(img, table), dst, None)
+
+
+def convertScaleAbs(
+    src: ArrayLike, dst: NDArray | None = None, alpha: float = 1, beta: float = 0
+) -> NDArray:
+    """``cv2.convertScaleAbs``: ``saturate_uint8(|round(src * alpha + beta)|)``.
+
+    `alpha` and `beta` are rounded to float32; the multiply-add is fused, in float32
+    (float64 rows shorter than 16 elements: in float64). Rounding (half to even)
+    comes before the absolute value; NaN gives 255.
+    """
+    img = _image(src)
+    fa = np.float32(check_real(alpha, "alpha", finite=False))
+    fb = np.float32(check_real(beta, "beta", finite=False))
+    if img.dtype == np.float64 and _row_length(img) < _SIMD_F64:
+        y = fma64(img, float(fa), float(fb))
+    else:
+        y = fma32(img.astype(np.float32), fa, fb)
+    return _finish(_saturate(np.abs(np.rint(y)), np.dtype(np.uint8)), dst, None)
+
+
+def _norm(x: NDArray, norm_type: int, mask: NDArray | None) -> float:
+    v = x if mask is None else x[mask]
+    v = v.astype(np.float64)
+    if norm_type == NORM_INF:
+        return float(np.max(np.abs(v))) if v.size else 0.0
+    if norm_type == NORM_L1:
+        return math.fsum(np.abs(v).ravel())
+    return math.sqrt(math.fsum((v * v).ravel()))
+
+
+def normalize(
+    src: ArrayLike,
+    dst: NDArray | None = None,
+    alpha: float = 1,
+    beta: float = 0,
+    norm_type: int = NORM_L2,
+    dtype: int = -1,
+    mask: ArrayLike | None = None,
+) -> NDArray:
+    """``cv2.normalize``: scale to a norm, or stretch [min, max] onto a range.
+
+    ``NORM_MINMAX`` maps the global (all-channel) [min, max] of `src` onto
+    [min(alpha, beta), max(alpha, beta)]; a constant image maps to the low end.
+    ``NORM_INF``, ``NORM_L1``, ``NORM_L2`` scale so that the norm becomes `alpha`
+    (`beta` is ignored). Scale and shift are computed in float64 and applied with
+    ``convertTo`` semantics: fused multiply-add in float32 for float32 and integer
+    outputs, in float64 for float64 outputs.
+
+    Notes
+    -----
+    OpenCV sums float L1/L2 norms in an order of its own (SIMD blocks); this profile
+    sums exactly (``math.fsum``), so float sources with those norms can differ in
+    the last bits (conformance entry ``normalize/opencv-float-norms``).
+    """
+    img = _image(src)
+    a = check_real(alpha, "alpha")
+    b = check_real(beta, "beta")
+    depth = _depth(dtype, img.dtype)
+    m = _mask(mask, img)
+    if img.dtype.kind == "f" and np.isnan(img).any():
+        raise ValueError(
+            "src holds NaN: OpenCV's normalize skips or propagates NaN depending on where it "
+            "is, which is not emulated; replace NaN first"
+        )
+    if norm_type == NORM_MINMAX:
+        if m is not None and img.ndim == 3 and img.shape[2] > 1:
+            raise ValueError("normalize with NORM_MINMAX and a mask needs a single-channel src")
+        sel = img if m is None else img[m]
+        if sel.size == 0:
+            return _finish(np.zeros(img.shape, depth), dst, m)
+        lo, hi = min(a, b), max(a, b)
+        smin, smax = float(np.min(sel)), float(np.max(sel))
+        scale = (hi - lo) * (1.0 / (smax - smin)) if smax - smin > _DBL_EPSILON else 0.0
+        shift = lo - smin * scale
+    elif norm_type in (NORM_INF, NORM_L1, NORM_L2):
+        n = _norm(img, norm_type, m)
+        scale = a / n if n > _DBL_EPSILON else 0.0
+        shift = 0.0
+        lo = 0.0
+    else:
+        raise ValueError(
+            f"norm_type must be NORM_INF, NORM_L1, NORM_L2 or NORM_MINMAX, got {norm_type}"
+        )
+    minmax = norm_type == NORM_MINMAX
+    if depth == _F64:
+        out = fma64(img, scale, shift)
+    elif depth == _F32:
+        s32 = np.float32(scale)
+        if minmax:
+            t32 = np.float32(np.float32(lo) - np.float32(smin * float(s32)))
+        else:
+            t32 = np.float32(0.0)
+        if img.dtype == np.float64:
+            out = fma64(img, float(s32), float(t32)) if minmax else img * scale + 0.0
+            out = out.astype(np.float32)
+        else:
+            out = fma32(img.astype(np.float32), s32, t32)
+    elif img.dtype == np.float64 and _row_length(img) < _SIMD_F64:
+        out = _saturate(fma64(img, scale, shift), depth)
+    else:
+        out = _saturate(fma32(img.astype(np.float32), np.float32(scale), np.float32(shift)), depth)
+    return _finish(np.asarray(out).astype(depth), dst, m)
+
+
+def bitwise_not(
+    src: ArrayLike, dst: NDArray | None = None, mask: ArrayLike | None = None
+) -> NDArray:
+    """``cv2.bitwise_not``: every bit inverted (``255 - x`` for uint8; float bit patterns too)."""
+    img = _image(src)
+    m = _mask(mask, img)
+    bits = np.dtype(f"u{img.dtype.itemsize}")
+    out = np.invert(np.ascontiguousarray(img).view(bits)).view(img.dtype)
+    return _finish(out, dst, m)
+
+
+def _operand(value: Any, like: NDArray, name: str) -> tuple[NDArray, bool]:
+    """(the operand as an array broadcastable to `like`, whether it was a scalar)."""
+    if isinstance(value, np.ndarray):
+        arr = check_image(value, name, dtypes=SUPPORTED_DTYPES)
+        if arr.shape == like.shape:
+            return arr, False
+        if arr.ndim == 2 and like.ndim == 3 and arr.shape == like.shape[:2]:
+            return arr[..., None], False
+        if like.ndim == 2 and arr.ndim == 3 and like.shape == arr.shape[:2]:
+            return arr, False
+        raise ShapeError(
+            f"{name} must have src1's shape {like.shape} (or its rows and columns), got {arr.shape}"
+        )
+    if isinstance(value, (bool, np.generic)) and not isinstance(value, np.float64):
+        raise TypeError(
+            f"{name} must be an array, a Python number or a tuple, got {type(value).__name__}"
+        )
+    if isinstance(value, tuple):
+        values = [check_real(v, name, finite=False) for v in value]
+        if len(values) > 4:
+            raise ShapeError(f"{name} as a tuple holds at most 4 values, got {len(values)}")
+        values += [0.0] * (4 - len(values))
+    else:
+        values = [check_real(value, name, finite=False)] * 4
+    if like.ndim == 2 and like.shape == (1, 1):
+        raise ShapeError(
+            "a (1, 1) src1 with a scalar makes OpenCV 5.1 return a (4, 1) array; "
+            "not emulated, pass the scalar as an array of src1's shape"
+        )
+    channels = 1 if like.ndim == 2 else like.shape[2]
+    if channels > 4:
+        raise ShapeError(f"a scalar covers at most 4 channels, src1 has {channels}")
+    return np.asarray(values[0] if like.ndim == 2 else values[:channels], dtype=np.float64), True
+
+
+def _work_type(a: NDArray, b: NDArray, b_scalar: bool, op: str, out: np.dtype) -> np.dtype | None:
+    """The arithmetic type OpenCV uses; None for exact integer arithmetic."""
+    kinds = {a.dtype} if b_scalar else {a.dtype, b.dtype}
+    if _F64 in kinds:
+        return _F64
+    if _F32 in kinds:
+        return _F32
+    fractional = b_scalar and bool(np.any(b != np.rint(b)))
+    if op in ("add", "subtract"):
+        if fractional:
+            return _F64 if out == _F64 else _F32
+        return None
+    # multiply of integers: same-type pairs (and integral scalars) in float32,
+    # mixed widths and fractional scalars in float64
+    if fractional or len(kinds) > 1:
+        return _F64
+    return _F32
+
+
+def _arith(op: str, src1: ArrayLike, src2: Any, dtype: int, scale: float = 1.0) -> NDArray:
+    a = _image(src1, "src1")
+    b, is_scalar = _operand(src2, a, "src2")
+    depth = _depth(dtype, a.dtype)
+    wt = _work_type(a, b, is_scalar, op, depth)
+    if wt is None:  # exact integer arithmetic (int64 holds every uint16 result)
+        x, y = a.astype(np.int64), b.astype(np.int64)
+        r: NDArray = x + y if op == "add" else x - y
+        if depth.kind == "f":
+            return r.astype(depth)
+        info = np.iinfo(depth)
+        return np.clip(r, info.min, info.max).astype(depth)
+    x = a.astype(wt)
+    y = b.astype(wt)
+    if op == "add":
+        r = x + y
+    elif op == "subtract":
+        r = x - y
+    elif is_scalar:
+        r = x * (y * wt.type(scale))
+    else:
+        r = (x * wt.type(scale)) * y
+    if r.shape != a.shape:
+        r = np.broadcast_to(r, np.broadcast_shapes(r.shape, a.shape))
+    return _saturate(r, depth)
+
+
+def add(
+    src1: ArrayLike,
+    src2: Any,
+    dst: NDArray | None = None,
+    mask: ArrayLike | None = None,
+    dtype: int = -1,
+) -> NDArray:
+    """``cv2.add``: saturating ``src1 + src2``.
+
+    Integer operands add exactly; a float32 operand or a fractional scalar makes it
+    float32 arithmetic, a float64 operand float64. The result has `dtype` or src1's
+    dtype; pixels outside `mask` are 0 (or keep `dst`'s values).
+    """
+    a = _image(src1, "src1")
+    return _finish(_arith("add", a, src2, dtype), dst, _mask(mask, a))
+
+
+def subtract(
+    src1: ArrayLike,
+    src2: Any,
+    dst: NDArray | None = None,
+    mask: ArrayLike | None = None,
+    dtype: int = -1,
+) -> NDArray:
+    """``cv2.subtract``: saturating ``src1 - src2`` (uint8 results below 0 become 0).
+
+    Same arithmetic types as `add`.
+    """
+    a = _image(src1, "src1")
+    return _finish(_arith("subtract", a, src2, dtype), dst, _mask(mask, a))
+
+
+def multiply(
+    src1: ArrayLike, src2: Any, dst: NDArray | None = None, scale: float = 1, dtype: int = -1
+) -> NDArray:
+    """``cv2.multiply``: saturating ``(src1 * scale) * src2``, or ``src1 * (s * scale)``.
+
+    Same-type integer pairs and float32 work in float32; a float64 operand, mixed
+    integer widths or a fractional scalar in float64.
+    """
+    return _finish(_arith("multiply", src1, src2, dtype, check_real(scale, "scale")), dst, None)
+
+
+def addWeighted(
+    src1: ArrayLike,
+    alpha: float,
+    src2: ArrayLike,
+    beta: float,
+    gamma: float,
+    dst: NDArray | None = None,
+    dtype: int = -1,
+) -> NDArray:
+    """``cv2.addWeighted``: saturating ``src1 * alpha + src2 * beta + gamma``.
+
+    Works in float64 if either source is float64, else float32, with the weights
+    rounded to that type. Rows of at least 32 (float64: 16) elements are computed
+    as ``fma(src1, alpha, fma(src2, beta, gamma))``, shorter rows as
+    ``fma(src1, alpha, src2 * beta) + gamma``.
+    """
+    a = _image(src1, "src1")
+    b = _image(src2, "src2")
+    if b.shape != a.shape:
+        raise ShapeError(f"src1 and src2 must have the same shape, got {a.shape} and {b.shape}")
+    depth = _depth(dtype, a.dtype)
+    al, be, ga = (
+        check_real(v, n, finite=False)
+        for v, n in ((alpha, "alpha"), (beta, "beta"), (gamma, "gamma"))
+    )
+    wt = _F64 if _F64 in (a.dtype, b.dtype) else _F32
+    fma = fma64 if wt == _F64 else fma32
+    x, y = a.astype(wt), b.astype(wt)
+    al, be, ga = wt.type(al), wt.type(be), wt.type(ga)
+    if _row_length(a) < (_SIMD_F64 if wt == _F64 else _SIMD_F32):
+        r = fma(x, al, y * be) + ga
+    else:
+        r = fma(x, al, fma(y, be, ga))
+    return _finish(_saturate(r, depth), dst, None)
+
+
+def PSNR(src1: ArrayLike, src2: ArrayLike, R: float = 255.0) -> float:
+    """``cv2.PSNR``: ``20 log10(R / (sqrt(MSE) + DBL_EPSILON))`` over every element.
+
+    Identical images give ``20 log10(R / DBL_EPSILON)`` (361.20 dB for R = 255).
+
+    Notes
+    -----
+    The squared error sum S is taken exactly; OpenCV reports it as ``sqrt(S)**2``
+    for uint8, uint16 and float32, which this reproduces. For float images OpenCV
+    sums in SIMD blocks of its own, so results differ in the last bits there
+    (entry ``PSNR/opencv-float``); integer images are exact.
+    """
+    a = _image(src1, "src1")
+    b = _image(src2, "src2")
+    if a.shape != b.shape:
+        raise ShapeError(f"src1 and src2 must have the same shape, got {a.shape} and {b.shape}")
+    if a.dtype != b.dtype:
+        raise TypeError(f"src1 and src2 must have the same dtype, got {a.dtype} and {b.dtype}")
+    r = check_real(R, "R", finite=False)
+    if a.dtype.kind == "u":
+        d = np.subtract(a, b, dtype=np.int64)
+        total = float(np.sum(d * d))
+    else:
+        d = np.subtract(a, b, dtype=np.float64)
+        total = math.fsum((d * d).ravel())
+    if a.dtype != np.float64:
+        total = math.sqrt(total) ** 2
+    return 20.0 * math.log10(r / (math.sqrt(total / a.size) + _DBL_EPSILON))

@@ -1,0 +1,283 @@
+"""Point operations: core functions and compat profiles against OpenCV and scikit-image."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from hypothesis import strategies as st
+
+from cvref import intensity as core
+from cvref.conformance._registry import Bench, Case, Entry, register
+from cvref.conformance._tiers import Close, Divergent
+from cvref.conformance.entries import _opencv_cases as oc
+from cvref.conformance.entries._common import image_cases, one_image
+from cvref.conformance.strategies import images, make_image
+
+ALL = ("uint8", "uint16", "float32", "float64")
+INTEGER = ("uint8", "uint16")
+FLOAT = ("float32", "float64")
+U8 = ("uint8",)
+SK = "cvref.compat.skimage."
+
+gammas = st.floats(0.05, 5.0)
+gains = st.floats(0.0, 1.0)
+
+
+def _varied(dtypes: tuple[str, ...]) -> Any:
+    """Images that are not constant."""
+    return lambda: (
+        images(dtypes=dtypes).filter(lambda i: i.min() != i.max()).map(lambda i: Case((i,)))
+    )
+
+
+def _ramp(dtype: str, shape: tuple[int, ...] = (256, 256)) -> np.ndarray:
+    return make_image(shape, dtype, "ramp")
+
+
+# --- scikit-image compat profile: exact -----------------------------------------------
+
+register(
+    Entry(
+        "invert",
+        "skimage",
+        SK + "invert",
+        "skimage.util.invert",
+        image_cases(dtypes=ALL, overrange=True, nonfinite=True, signed_float=st.booleans()),
+        compat="invert",
+        bench=Bench(one_image),
+    ),
+    Entry(
+        "adjust_gamma",
+        "skimage",
+        SK + "adjust_gamma",
+        "skimage.exposure.adjust_gamma",
+        image_cases(dtypes=ALL, gamma=gammas, gain=gains),
+        compat="adjust_gamma",
+        bench=Bench(lambda i: Case((i, 0.5))),
+    ),
+    Entry(
+        "adjust_log",
+        "skimage",
+        SK + "adjust_log",
+        "skimage.exposure.adjust_log",
+        image_cases(dtypes=ALL, gain=gains, inv=st.booleans()),
+        compat="adjust_log",
+    ),
+    Entry(
+        "img_as_float",
+        "skimage",
+        SK + "img_as_float",
+        "skimage.util.img_as_float",
+        image_cases(dtypes=ALL, overrange=True, nonfinite=True),
+        compat="img_as_float",
+    ),
+    Entry(
+        "img_as_ubyte",
+        "skimage",
+        SK + "img_as_ubyte",
+        "skimage.util.img_as_ubyte",
+        image_cases(dtypes=ALL),
+        compat="img_as_ubyte",
+        examples=(
+            Case((np.array([[0, 17, 255]], np.uint16),), label="uint16 whose max fits in uint8"),
+        ),
+    ),
+    Entry(
+        "img_as_uint",
+        "skimage",
+        SK + "img_as_uint",
+        "skimage.util.img_as_uint",
+        image_cases(dtypes=ALL),
+        compat="img_as_uint",
+    ),
+)
+
+_range_names = st.sampled_from(
+    ["image", "dtype", "uint8", "uint10", "uint12", "uint14", "uint16", "float32", "float64"]
+)
+
+
+@st.composite
+def _rescale_cases(draw: st.DrawFn) -> Case:
+    img = draw(images(dtypes=ALL))
+    top = 1.0 if img.dtype.kind == "f" else float(np.iinfo(img.dtype).max)
+    pair = st.tuples(st.floats(0, top / 2), st.floats(top / 2, top))
+    in_range = draw(st.one_of(st.sampled_from(["image", "dtype"]), pair))
+    out_range = draw(st.one_of(_range_names, st.sampled_from([np.uint8, np.float32]), pair))
+    return Case((img,), {"in_range": in_range, "out_range": out_range})
+
+
+register(
+    Entry(
+        "rescale_intensity",
+        "skimage",
+        SK + "rescale_intensity",
+        "skimage.exposure.rescale_intensity",
+        lambda: _rescale_cases(),
+        compat="rescale_intensity",
+        bench=Bench(one_image),
+    ),
+)
+
+# --- core vs scikit-image ---------------------------------------------------------------
+
+register(
+    Entry(
+        "negative",
+        "skimage",
+        core.negative,
+        "skimage.util.invert",
+        image_cases(dtypes=ALL, overrange=True, nonfinite=True),
+        bench=Bench(one_image),
+    ),
+    Entry(
+        "gamma_correct",
+        "skimage",
+        lambda i, g: core.gamma_correct(i, g),
+        lambda i, g: _skimage().exposure.adjust_gamma(i, g),
+        image_cases(dtypes=("uint8", "float64"), g=gammas),
+        bench=Bench(lambda i: Case((i, 0.5))),
+    ),
+    Entry(
+        "gamma_correct",
+        "skimage",
+        lambda i, g: core.gamma_correct(i, g),
+        lambda i, g: _skimage().exposure.adjust_gamma(i, g),
+        image_cases(dtypes=("uint16",), g=gammas),
+        variant="skimage-uint16",
+        tier=Divergent(max_abs=1),
+        reason="scikit-image truncates uint16 results toward zero, cvref rounds half to even: "
+        "results differ by one level where the fraction is >= 0.5",
+        witness=Case((_ramp("uint16"), 0.5), label="every uint16 level"),
+    ),
+    Entry(
+        "gamma_correct",
+        "skimage",
+        lambda i, g: core.gamma_correct(i, g),
+        lambda i, g: _skimage().exposure.adjust_gamma(i, g),
+        image_cases(dtypes=("float32",), g=gammas),
+        variant="skimage-float32",
+        tier=Close(rtol=2e-6, atol=1.2e-7),
+        reason="scikit-image evaluates float32 ** gamma in float32 with gamma rounded to float32 "
+        "(up to about 60 ulp off for small values and large gamma); cvref rounds the float64 "
+        "value once (<= 0.5 ulp). Measured: max |d| 6e-8 near 1, relative 1.3e-6 near 0",
+    ),
+    Entry(
+        "convert_dtype",
+        "skimage",
+        lambda i: core.convert_dtype(i, np.float64),
+        lambda i: _skimage().util.img_as_float(i),
+        image_cases(dtypes=INTEGER),
+        variant="skimage-float",
+        tier=Close(rtol=2.5e-16),
+        reason="scikit-image multiplies by 1/max, cvref divides by max (correctly rounded): "
+        "they differ by at most one ulp (measured 2.15e-16 relative over every uint8 and "
+        "uint16 level)",
+    ),
+    Entry(
+        "convert_dtype",
+        "skimage",
+        lambda i: core.convert_dtype(i, np.uint8),
+        lambda i: _skimage().util.img_as_ubyte(i),
+        image_cases(dtypes=FLOAT),
+        variant="skimage-ubyte",
+    ),
+    Entry(
+        "convert_dtype",
+        "skimage",
+        lambda i: core.convert_dtype(i, np.uint8),
+        lambda i: _skimage().util.img_as_ubyte(i),
+        image_cases(dtypes=("uint16",)),
+        variant="skimage-uint16-to-uint8",
+        tier=Divergent(max_abs=1),
+        reason="scikit-image keeps the top byte of uint16 (x >> 8, a floor of x / 256); cvref "
+        "rounds x / 257 to nearest, as MATLAB im2uint8 does: up to one level apart",
+        witness=Case((_ramp("uint16"),), label="every uint16 level"),
+    ),
+    Entry(
+        "minmax_stretch",
+        "skimage",
+        lambda i: core.minmax_stretch(i),
+        lambda i: _skimage().exposure.rescale_intensity(i),
+        _varied(INTEGER),
+        variant="skimage-integer",
+        tier=Divergent(max_abs=1),
+        reason="rescale_intensity truncates integer results toward zero; cvref rounds half "
+        "to even. "
+        "Constant images are left out: cvref maps them to the low end as cv2.normalize does, "
+        "rescale_intensity returns them unchanged",
+        witness=Case((np.array([[0, 1, 2]], np.uint8),), label="0..2 -> 0, 127.5, 255"),
+    ),
+    Entry(
+        "minmax_stretch",
+        "skimage",
+        lambda i: core.minmax_stretch(i, (0.0, 1.0)),
+        lambda i: _skimage().exposure.rescale_intensity(i, out_range=(0.0, 1.0)),
+        _varied(FLOAT),
+        variant="skimage-float",
+        tier=Close(rtol=0, atol=1.2e-7),
+        reason="rescale_intensity computes float32 images in float32; cvref in float64, "
+        "rounded once "
+        "(float64 images agree to about 1e-16). Constant images are left out (see "
+        "minmax_stretch/skimage-integer)",
+    ),
+)
+
+
+def _skimage() -> Any:
+    import skimage.exposure
+    import skimage.util
+
+    return skimage
+
+
+# --- OpenCV compat profile: exact -------------------------------------------------------
+
+CV = "cvref.compat.opencv."
+
+
+def _gamma_lut(image: np.ndarray) -> Case:
+    table = np.rint(255 * (np.arange(256) / 255) ** 0.5).astype(np.uint8)
+    return Case((image, table))
+
+
+def _opencv_entry(name: str, cases: Any, **kw: Any) -> Entry:
+    return Entry(name, "opencv", CV + name, "cv2." + name, cases, compat=name, **kw)
+
+
+register(
+    _opencv_entry("LUT", lambda: oc.lut_cases(), bench=Bench(_gamma_lut, dtypes=U8)),
+    _opencv_entry(
+        "convertScaleAbs",
+        lambda: oc.convert_scale_abs_cases(),
+        bench=Bench(lambda i: Case((i,), {"alpha": 1.5, "beta": 10.0})),
+    ),
+    _opencv_entry(
+        "normalize",
+        lambda: oc.normalize_integer_norm_cases(),
+        bench=Bench(lambda i: Case((i, None, 0, 255, 32))),
+    ),
+    Entry(
+        "normalize",
+        "opencv",
+        CV + "normalize",
+        "cv2.normalize",
+        lambda: oc.normalize_float_norm_cases(),
+        variant="opencv-float-norms",
+        tier=Close(rtol=2.4e-7),
+        compat="normalize",
+        reason="OpenCV sums float L1/L2 norms in SIMD blocks in an order not reproduced; cvref "
+        "sums exactly (math.fsum). The norms differ by ~1e-15 relative, so the scale does too; "
+        "float32 outputs then differ by at most 2 ulp, float64 outputs by ~1e-15",
+    ),
+    _opencv_entry(
+        "bitwise_not",
+        image_cases(dtypes=ALL, overrange=True, nonfinite=True),
+        bench=Bench(one_image),
+    ),
+    _opencv_entry("add", lambda: oc.arithmetic_cases()),
+    _opencv_entry("subtract", lambda: oc.arithmetic_cases()),
+    _opencv_entry("multiply", lambda: oc.multiply_cases()),
+    _opencv_entry("addWeighted", lambda: oc.add_weighted_cases()),
+)

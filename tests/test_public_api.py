@@ -1,0 +1,38 @@
+"""Every public module has an explicit ``__all__`` naming objects that exist, each documented."""
+
+from __future__ import annotations
+
+import importlib
+
+import pytest
+
+MODULES = [
+    "cvref",
+    "cvref.intensity",
+    "cvref.quality",
+    "cvref.compat.opencv",
+    "cvref.compat.skimage",
+    "cvref.conformance",
+    "cvref.conformance.strategies",
+]
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_all_is_explicit_and_documented(name):
+    module = importlib.import_module(name)
+    assert module.__doc__
+    exported = module.__all__
+    assert len(exported) == len(set(exported))
+    for attr in exported:
+        obj = getattr(module, attr)
+        if callable(obj) and not isinstance(obj, int):
+            assert obj.__doc__, f"{name}.{attr} has no docstring"
+
+
+@pytest.mark.parametrize("name", ["cvref.intensity", "cvref.quality"])
+def test_public_functions_document_parameters_returns_and_examples(name):
+    module = importlib.import_module(name)
+    for attr in module.__all__:
+        doc = getattr(module, attr).__doc__
+        for section in ("Parameters", "Returns", "Examples"):
+            assert section in doc, f"{name}.{attr} lacks {section}"
