@@ -212,6 +212,9 @@ def check_entry(
 
         if n > 0:
             generated()
+        spread = entry.tier.check_fraction(result.n_diff, result.n_elements)
+        if spread:
+            raise TierViolation(spread)
     except TierViolation as exc:
         result.passed, result.status, result.message = False, "fail", str(exc)
     except Exception as exc:  # an oracle or candidate crashed: report it, keep going

@@ -5,7 +5,7 @@ tier                      passes when
 ========================  ==============================================================
 ``Exact()``               same shape, same dtype, identical values (NaN where NaN)
 ``Lsb(k, frac)``          same shape and dtype, integer values within k everywhere, at
-                          most `frac` of the elements differ at all
+                          most `frac` of the elements (over the whole run) differ
 ``Close(rtol, atol)``     same shape and dtype, ``|d| <= atol + rtol * |oracle|``
 ``Divergent(max_abs)``    a documented difference: same shape, ``max |d| <= max_abs``
                           (the measured size, pinned so that a change is noticed)
@@ -30,8 +30,22 @@ class Tier:
     name: str = "tier"
 
     def check(self, cmp: Comparison, candidate: Any, oracle: Any) -> str | None:
-        """None when `cmp` passes, else the reason it fails."""
+        """None when one case's `cmp` passes, else the reason it fails."""
         raise NotImplementedError
+
+    def check_fraction(self, n_diff: int, n_elements: int) -> str | None:
+        """None when the fraction of differing elements over a whole run is allowed.
+
+        Fractions are judged over all cases of a run, not per case: one differing
+        pixel of a 1x1 image is 100% of it.
+        """
+        frac = getattr(self, "frac", 1.0)
+        if n_elements and n_diff / n_elements > frac:
+            return (
+                f"{100 * n_diff / n_elements:.3g}% of elements differ over the run "
+                f"> {100 * frac:.3g}% allowed by {self}"
+            )
+        return None
 
     def __str__(self) -> str:
         return self.name
@@ -74,8 +88,6 @@ class Lsb(Tier):
             return bad
         if cmp.max_abs > self.k:
             return f"max |d| {cmp.max_abs:g} > {self.k}: {cmp.summary()}"
-        if cmp.frac_diff > self.frac:
-            return f"{100 * cmp.frac_diff:.3g}% differ > {100 * self.frac:.3g}%: {cmp.summary()}"
         return None
 
     def __str__(self) -> str:
@@ -136,11 +148,6 @@ class Divergent(Tier):
             return (
                 f"divergence grew: max |d| {cmp.max_abs:g} > pinned {self.max_abs:g}: "
                 + cmp.summary()
-            )
-        if cmp.frac_diff > self.frac:
-            return (
-                f"divergence spread: {100 * cmp.frac_diff:.3g}% differ > pinned "
-                f"{100 * self.frac:.3g}%: {cmp.summary()}"
             )
         return None
 

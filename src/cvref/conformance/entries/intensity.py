@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from cvref import intensity as core
 from cvref.conformance._registry import Bench, Case, Entry, register
-from cvref.conformance._tiers import Close, Divergent
+from cvref.conformance._tiers import Close, Divergent, Lsb
 from cvref.conformance.entries import _opencv_cases as oc
 from cvref.conformance.entries._common import image_cases, one_image
 from cvref.conformance.strategies import images, make_image
@@ -280,4 +280,155 @@ register(
     _opencv_entry("subtract", lambda: oc.arithmetic_cases()),
     _opencv_entry("multiply", lambda: oc.multiply_cases()),
     _opencv_entry("addWeighted", lambda: oc.add_weighted_cases()),
+)
+
+
+# --- core vs OpenCV ---------------------------------------------------------------------
+
+
+def _cv2() -> Any:
+    import cv2
+
+    return cv2
+
+
+def _lut_recipe(table: np.ndarray) -> Any:
+    """The OpenCV recipe for a point op: ``cv2.LUT`` with a precomputed uint8 table."""
+    return lambda image, *_: _cv2().LUT(image, table)
+
+
+_NEGATIVE_TABLE = (255 - np.arange(256)).astype(np.uint8)
+
+
+def _gamma_table(g: float) -> np.ndarray:
+    return np.rint(255 * (np.arange(256) / 255) ** g).astype(np.uint8)
+
+
+def _cv2_lut_of(image: np.ndarray, lut: np.ndarray) -> np.ndarray:
+    return _cv2().LUT(image, lut if lut.ndim == 1 else lut[None])
+
+
+@st.composite
+def _apply_lut_cases(draw: st.DrawFn) -> Case:
+    img = draw(images(dtypes=INTEGER))
+    channels = 1 if img.ndim == 2 else img.shape[2]
+    levels = 256 if img.dtype == np.uint8 else 65536
+    dtype = draw(st.sampled_from(ALL))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    shape = (levels,) if draw(st.booleans()) or channels == 1 else (levels, channels)
+    table = rng.uniform(-2, 2, shape) if dtype in FLOAT else rng.integers(0, 256, shape)
+    return Case((img, table.astype(dtype)))
+
+
+@st.composite
+def _tint_cases(draw: st.DrawFn) -> Case:
+    img = draw(images(dtypes=INTEGER, channels=(3, 4)))
+    return Case((img, tuple(draw(st.floats(0, 3)) for _ in range(img.shape[2]))))
+
+
+@st.composite
+def _brightness_cases(draw: st.DrawFn) -> Case:
+    # cv2.add returns a (4, 1) array for a (1, 1) image and a scalar: not compared.
+    img = draw(images(dtypes=INTEGER, channels=(1, 3)).filter(lambda i: i.shape != (1, 1)))
+    return Case((img, float(draw(st.integers(-300, 300)))))
+
+
+register(
+    Entry(
+        "negative",
+        "opencv",
+        core.negative,
+        "cv2.bitwise_not",
+        image_cases(dtypes=INTEGER),
+    ),
+    Entry(
+        "negative",
+        "opencv",
+        core.negative,
+        _lut_recipe(_NEGATIVE_TABLE),
+        image_cases(dtypes=U8),
+        variant="opencv-lut",
+        bench=Bench(one_image, dtypes=U8),
+    ),
+    Entry(
+        "gamma_correct",
+        "opencv",
+        lambda i: core.gamma_correct(i, 0.45),
+        _lut_recipe(_gamma_table(0.45)),
+        image_cases(dtypes=U8),
+        variant="opencv-lut",
+        bench=Bench(one_image, dtypes=U8),
+    ),
+    Entry(
+        "apply_lut",
+        "opencv",
+        core.apply_lut,
+        _cv2_lut_of,
+        lambda: _apply_lut_cases(),
+        bench=Bench(lambda i: Case((i, _gamma_table(0.45))), dtypes=U8),
+    ),
+    Entry(
+        "tint",
+        "opencv",
+        lambda i, s: core.tint(i, s),
+        lambda i, s: _cv2().multiply(i, s),
+        lambda: _tint_cases(),
+        examples=(Case((np.full((2, 2, 3), 100, np.uint8), (1.2, 1.0, 0.5)), label="warm tint"),),
+    ),
+    Entry(
+        "adjust_brightness",
+        "opencv",
+        lambda i, b: core.adjust_brightness(i, b),
+        lambda i, b: _cv2().add(i, b),
+        lambda: _brightness_cases(),
+        examples=(Case((np.array([[10, 250]], np.uint8), 10.0), label="saturates at 255"),),
+    ),
+)
+
+
+@st.composite
+def _contrast_cases(draw: st.DrawFn) -> Case:
+    # alpha, beta >= 0: convertScaleAbs takes |.|, which contrast_stretch does not.
+    img = draw(images(dtypes=U8))
+    return Case((img, draw(st.floats(0, 4)), draw(st.floats(0, 100))))
+
+
+@st.composite
+def _minmax_cases(draw: st.DrawFn) -> Case:
+    img = draw(images(dtypes=U8, channels=(1, 3)))
+    return Case((img, (draw(st.floats(0, 100)), draw(st.floats(150, 255)))))
+
+
+_LEVELS = np.arange(256, dtype=np.uint8)[None]
+
+register(
+    Entry(
+        "contrast_stretch",
+        "opencv",
+        core.contrast_stretch,
+        lambda i, a, b: _cv2().convertScaleAbs(i, alpha=a, beta=b),
+        lambda: _contrast_cases(),
+        tier=Lsb(1, 1e-3),
+        reason="convertScaleAbs evaluates alpha*I + beta as a float32 fused multiply-add with "
+        "alpha and beta rounded to float32; cvref evaluates it in float64. Where the exact value "
+        "is within float32 rounding of a .5 tie they round apart by one level (measured: 1.7e-6 "
+        "of random pixels, 3.6% of (level, alpha, beta) triples near ties never exceed 1)",
+        examples=(Case((_LEVELS[:, 109:110], 1.18, 76.88), label="109*1.18+76.88 = 205.5"),),
+        bench=Bench(lambda i: Case((i, 1.5, 10.0)), dtypes=U8),
+    ),
+    Entry(
+        "minmax_stretch",
+        "opencv",
+        lambda i, r: core.minmax_stretch(i, r),
+        lambda i, r: _cv2().normalize(i, None, r[0], r[1], _cv2().NORM_MINMAX),
+        lambda: _minmax_cases(),
+        tier=Lsb(1, 1e-3),
+        reason="cv2.normalize applies scale and shift as a float32 fused multiply-add; cvref "
+        "evaluates the map in float64 with exact end points. Ties round apart by one level "
+        "(measured: 1.2e-5 of random pixels); constant images map to the low end in both",
+        examples=(
+            Case((np.array([[0, 222, 255]], np.uint8), (36.04, 220.5)), label="max -> 220.5"),
+        ),
+        bench=Bench(lambda i: Case((i, (0.0, 255.0))), dtypes=U8),
+    ),
 )

@@ -114,3 +114,18 @@ register(
         "last bits (measured 1.4e-14 dB at most); integer images are exact",
     ),
 )
+
+register(
+    Entry(
+        "psnr",
+        "opencv",
+        lambda a, b, r: core.psnr(a, b, data_range=r),
+        "cv2.PSNR",
+        lambda: oc.psnr_cases().filter(lambda c: not np.array_equal(c.args[0], c.args[1])),
+        tier=Close(rtol=1e-14, atol=1e-12),
+        reason="cv2.PSNR adds DBL_EPSILON to sqrt(MSE) and uses 20 log10(R / rmse); cvref uses "
+        "10 log10(R^2 / MSE): last-bit differences (measured 3.4e-16 relative; near 0 dB, where "
+        "a relative bound means nothing, 9e-18 dB absolute). Identical images "
+        "are left out: cvref gives inf, cv2 361.2 dB (see cvref.compat.opencv.PSNR)",
+    ),
+)
