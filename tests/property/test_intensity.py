@@ -269,3 +269,11 @@ def test_bad_input_raises_naming_the_parameter(call, error, fragment):
     with pytest.raises(error, match=None) as info:
         call()
     assert fragment in str(info.value)
+
+
+@given(images(dtypes=FLOAT))
+def test_exact_gamma_shortcuts_equal_the_general_law(img):
+    for g, exact in ((0.5, np.sqrt), (2.0, np.square)):
+        got = gamma_correct(img, g)
+        np.testing.assert_array_equal(got, exact(img))
+        np.testing.assert_array_equal(got, (img.astype(np.float64) ** g).astype(img.dtype))

@@ -39,7 +39,9 @@ def map_rows(
     out = np.empty(image.shape, image.dtype if dtype is None else dtype)
     per_row = max(1, int(np.prod(image.shape[1:])))
     rows = max(1, BAND_ELEMENTS // per_row)
+    scratch = np.empty((min(rows, image.shape[0]), *image.shape[1:]), np.float64)
     for start in range(0, image.shape[0], rows):
-        block = image[start : start + rows].astype(np.float64)
+        block = scratch[: min(rows, image.shape[0] - start)]
+        np.copyto(block, image[start : start + rows])  # reused buffer: no fresh pages
         out[start : start + rows] = formula(block)
     return out

@@ -298,9 +298,12 @@ def gamma_correct(image: ArrayLike, gamma: float, *, gain: float | None = None) 
     Integer input goes through a table of ``max + 1`` entries evaluated in float64,
     so the result equals the formula rounded once. Float input is evaluated in
     float64 in cache-sized bands and rounded once to its dtype (float32 as
-    ``exp(gamma * log(I))``, within 0.5 ulp of the exact value in float32); NaN
-    stays NaN. ``np.power`` in float32, which scikit-image uses, first rounds
-    `gamma` to float32 and is up to about 60 ulp off for small I and large gamma.
+    ``exp(gamma * log(I))``, whose float64 error of about 1e-13 relative is far
+    below float32 resolution, so the result is the correctly rounded one except
+    within 1e-13 of a rounding tie); ``gamma`` of 0.5, 1 and 2 take the exactly
+    rounded ``sqrt``, copy and square. NaN stays NaN. ``np.power`` in float32,
+    which scikit-image uses, first rounds `gamma` to float32 and is up to about 60
+    ulp off for small I and large gamma.
 
     Differences: ``skimage.exposure.adjust_gamma`` (`cvref.compat.skimage.adjust_gamma`)
     takes its gain as a multiplier of the normalised law and truncates instead of
@@ -328,6 +331,8 @@ def gamma_correct(image: ArrayLike, gamma: float, *, gain: float | None = None) 
                 "image must be >= 0 for gamma_correct, got negative values; "
                 "clip it first, e.g. np.clip(image, 0, None)"
             )
+        if a == 1.0 and g in (0.5, 1.0, 2.0):  # correctly rounded in the image's dtype
+            return {0.5: np.sqrt, 1.0: np.copy, 2.0: np.square}[g](img)
 
         def law(x: NDArray[np.float64]) -> NDArray[np.float64]:
             if img.dtype == np.float64:

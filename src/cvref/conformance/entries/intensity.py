@@ -54,7 +54,7 @@ register(
         "skimage.exposure.adjust_gamma",
         image_cases(dtypes=ALL, gamma=gammas, gain=gains),
         compat="adjust_gamma",
-        bench=Bench(lambda i: Case((i, 0.5))),
+        bench=Bench(lambda i: Case((i, 0.45))),
     ),
     Entry(
         "adjust_log",
@@ -137,7 +137,7 @@ register(
         lambda i, g: core.gamma_correct(i, g),
         lambda i, g: _skimage().exposure.adjust_gamma(i, g),
         image_cases(dtypes=("uint8", "float64"), g=gammas),
-        bench=Bench(lambda i: Case((i, 0.5))),
+        bench=Bench(lambda i: Case((i, 0.45))),
     ),
     Entry(
         "gamma_correct",
