@@ -75,3 +75,30 @@ def test_check_real_accepts_numpy_scalars_and_one_element_arrays():
 def test_errors_are_value_errors():
     assert issubclass(cvref.ShapeError, ValueError)
     assert issubclass(cvref.DegenerateInputError, ValueError)
+
+
+def test_check_points():
+    from cvref._core.validate import check_points
+
+    pts = np.array([[1, 2], [3, 4]], np.int32)
+    out = check_points(pts, "src_points", min_count=2)
+    assert out.dtype == np.float64
+    assert out is not pts
+    with pytest.raises(cvref.ShapeError, match=r"src_points needs at least 3 point\(s\), got 2"):
+        check_points(pts, "src_points", min_count=3)
+    with pytest.raises(ValueError, match="point 1 is"):
+        check_points([[0, 0], [np.nan, 1]])
+    with pytest.raises(cvref.ShapeError, match=r"\(N, 2\)"):
+        check_points(np.zeros((4, 3)))
+
+
+def test_check_matrix():
+    from cvref._core.validate import check_matrix
+
+    assert check_matrix(np.eye(3), invertible=True).shape == (3, 3)
+    with pytest.raises(cvref.ShapeError, match="M must be 2x3 or 3x3"):
+        check_matrix(np.eye(4), "M", shapes=((2, 3), (3, 3)))
+    with pytest.raises(cvref.DegenerateInputError, match="singular"):
+        check_matrix([[1, 2, 0], [2, 4, 0]], "M", shapes=((2, 3),), invertible=True)
+    with pytest.raises(ValueError, match="finite"):
+        check_matrix(np.full((3, 3), np.inf))

@@ -45,3 +45,35 @@ def map_rows(
         np.copyto(block, image[start : start + rows])  # reused buffer: no fresh pages
         out[start : start + rows] = formula(block)
     return out
+
+
+def map_bands(
+    formula: Callable[..., NDArray],
+    arrays: tuple[NDArray, ...],
+    shape: tuple[int, ...],
+    dtype: DTypeLike,
+) -> NDArray:
+    """``formula(*arrays)`` evaluated on bands of rows, for element-wise formulas.
+
+    Parameters
+    ----------
+    formula : callable
+        Element-wise: ``formula(*blocks)`` with each block ``array[r0:r1]`` of the
+        arrays whose first axis has ``shape[0]`` rows (others, such as scalars or
+        per-channel vectors, are passed whole) returns the output rows r0:r1.
+    arrays : tuple of ndarray
+        The operands.
+    shape, dtype
+        Shape and dtype of the output.
+    """
+    out = np.empty(shape, dtype)
+    rows = shape[0]
+    per_row = max(1, int(np.prod(shape[1:])))
+    step = max(1, BAND_ELEMENTS // per_row)
+
+    def part(a: NDArray, start: int) -> NDArray:
+        return a[start : start + step] if np.ndim(a) >= 2 and a.shape[0] == rows else a
+
+    for start in range(0, rows, step):
+        out[start : start + step] = formula(*(part(a, start) for a in arrays))
+    return out

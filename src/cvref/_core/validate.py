@@ -14,12 +14,14 @@ import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
 
 from cvref._core.dtypes import SUPPORTED_DTYPES
-from cvref._core.errors import ShapeError
+from cvref._core.errors import DegenerateInputError, ShapeError
 
 __all__ = [
     "check_array",
     "check_choice",
     "check_image",
+    "check_matrix",
+    "check_points",
     "check_real",
     "check_same_shape",
     "dtype_names",
@@ -180,3 +182,104 @@ def check_choice(value: object, name: str, choices: Iterable[str]) -> str:
         listed = ", ".join(repr(c) for c in options)
         raise ValueError(f"{name} must be one of {listed}, got {value!r}")
     return value
+
+
+def check_points(
+    points: ArrayLike, name: str = "points", *, min_count: int = 1
+) -> NDArray[np.float64]:
+    """Check 2-D points: an (N, 2) array of finite (x, y), N >= `min_count`.
+
+    Returns
+    -------
+    (N, 2) ndarray of float64
+        A new array; x is the column, y the row.
+
+    Raises
+    ------
+    TypeError
+        If `points` is not numeric.
+    ShapeError
+        If it is not (N, 2), or has fewer than `min_count` points.
+    ValueError
+        If a coordinate is NaN or infinite.
+
+    Examples
+    --------
+    >>> check_points([[0, 0], [1, 2]]).shape
+    (2, 2)
+    >>> check_points([[0, 0, 1]])
+    Traceback (most recent call last):
+    ...
+    cvref._core.errors.ShapeError: points must be (N, 2) as (x, y), got shape (1, 3)
+    """
+    arr = check_array(points, name, allow_empty=True)
+    if arr.dtype == np.bool_:
+        raise TypeError(f"{name} must hold numbers, got bool")
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise ShapeError(f"{name} must be (N, 2) as (x, y), got shape {arr.shape}")
+    if arr.shape[0] < min_count:
+        raise ShapeError(f"{name} needs at least {min_count} point(s), got {arr.shape[0]}")
+    out = arr.astype(np.float64)
+    if not np.all(np.isfinite(out)):
+        bad = int(np.flatnonzero(~np.isfinite(out).all(axis=1))[0])
+        raise ValueError(f"{name} must be finite, point {bad} is {arr[bad].tolist()}")
+    return out
+
+
+def check_matrix(
+    matrix: ArrayLike,
+    name: str = "matrix",
+    *,
+    shapes: Sequence[tuple[int, int]] = ((3, 3),),
+    invertible: bool = False,
+) -> NDArray[np.float64]:
+    """Check a transform matrix: one of `shapes`, finite, optionally invertible.
+
+    Parameters
+    ----------
+    matrix : array_like
+        The matrix.
+    name : str
+        Parameter name for messages.
+    shapes : sequence of (rows, cols)
+        Accepted shapes, e.g. ((2, 3), (3, 3)) for an affine or projective matrix.
+    invertible : bool
+        Require a non-singular matrix (its square part for 2 x 3).
+
+    Returns
+    -------
+    ndarray of float64, a new array
+
+    Raises
+    ------
+    ShapeError
+        If the shape is not accepted.
+    ValueError
+        If an entry is NaN or infinite.
+    DegenerateInputError
+        If `invertible` and the matrix is singular (condition number above 1e12).
+
+    Examples
+    --------
+    >>> check_matrix(np.zeros((3, 3)), "M", invertible=True)
+    Traceback (most recent call last):
+    ...
+    cvref._core.errors.DegenerateInputError: M is singular (condition number inf); ...
+    """
+    arr = check_array(matrix, name, ndim=2)
+    if tuple(arr.shape) not in [tuple(s) for s in shapes]:
+        want = " or ".join(f"{r}x{c}" for r, c in shapes)
+        raise ShapeError(f"{name} must be {want}, got shape {arr.shape}")
+    out = arr.astype(np.float64)
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{name} must be finite, got {arr.tolist()}")
+    if invertible:
+        square = out[:, :2] if out.shape == (2, 3) else out
+        with np.errstate(divide="ignore", invalid="ignore"):
+            cond = float(np.linalg.cond(square)) if np.any(square) else np.inf
+        if not cond < 1e12:
+            raise DegenerateInputError(
+                f"{name} is singular (condition number {cond:.3g}); a transform must be "
+                "invertible: check for collinear or repeated points"
+            )
+    return out

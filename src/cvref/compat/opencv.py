@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.bands import map_bands
 from cvref._core.dtypes import SUPPORTED_DTYPES
 from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32, fma64
@@ -192,11 +193,13 @@ def convertScaleAbs(
     img = _image(src)
     fa = np.float32(check_real(alpha, "alpha", finite=False))
     fb = np.float32(check_real(beta, "beta", finite=False))
-    if img.dtype == np.float64 and _row_length(img) < _SIMD_F64:
-        y = fma64(img, float(fa), float(fb))
-    else:
-        y = fma32(img.astype(np.float32), fa, fb)
-    return _finish(_saturate(np.abs(np.rint(y)), np.dtype(np.uint8)), dst, None)
+    short64 = img.dtype == np.float64 and _row_length(img) < _SIMD_F64
+
+    def convert(x: NDArray) -> NDArray:
+        y = fma64(x, float(fa), float(fb)) if short64 else fma32(x.astype(np.float32), fa, fb)
+        return _saturate(np.abs(np.rint(y)), np.dtype(np.uint8))
+
+    return _finish(map_bands(convert, (img,), img.shape, np.uint8), dst, None)
 
 
 def _norm(x: NDArray, norm_type: int, mask: NDArray | None) -> float:
@@ -263,24 +266,23 @@ def normalize(
             f"norm_type must be NORM_INF, NORM_L1, NORM_L2 or NORM_MINMAX, got {norm_type}"
         )
     minmax = norm_type == NORM_MINMAX
-    if depth == _F64:
-        out = fma64(img, scale, shift)
-    elif depth == _F32:
-        s32 = np.float32(scale)
-        if minmax:
-            t32 = np.float32(np.float32(lo) - np.float32(smin * float(s32)))
-        else:
-            t32 = np.float32(0.0)
-        if img.dtype == np.float64:
-            out = fma64(img, float(s32), float(t32)) if minmax else img * scale + 0.0
-            out = out.astype(np.float32)
-        else:
-            out = fma32(img.astype(np.float32), s32, t32)
-    elif img.dtype == np.float64 and _row_length(img) < _SIMD_F64:
-        out = _saturate(fma64(img, scale, shift), depth)
-    else:
-        out = _saturate(fma32(img.astype(np.float32), np.float32(scale), np.float32(shift)), depth)
-    return _finish(np.asarray(out).astype(depth), dst, m)
+    s32 = np.float32(scale)
+    t32 = np.float32(np.float32(lo) - np.float32(smin * float(s32))) if minmax else np.float32(0)
+    short64 = img.dtype == np.float64 and _row_length(img) < _SIMD_F64
+
+    def convert(x: NDArray) -> NDArray:
+        if depth == _F64:
+            return fma64(x, scale, shift)
+        if depth == _F32 and x.dtype == np.float64:
+            y = fma64(x, float(s32), float(t32)) if minmax else x * scale + 0.0
+            return y.astype(np.float32)
+        if depth == _F32:
+            return fma32(x.astype(np.float32), s32, t32)
+        if short64:
+            return _saturate(fma64(x, scale, shift), depth)
+        return _saturate(fma32(x.astype(np.float32), s32, np.float32(shift)), depth)
+
+    return _finish(map_bands(convert, (img,), img.shape, depth), dst, m)
 
 
 def bitwise_not(
@@ -301,9 +303,7 @@ def _operand(value: Any, like: NDArray, name: str) -> tuple[NDArray, bool]:
         if arr.shape == like.shape:
             return arr, False
         if arr.ndim == 2 and like.ndim == 3 and arr.shape == like.shape[:2]:
-            return arr[..., None], False
-        if like.ndim == 2 and arr.ndim == 3 and like.shape == arr.shape[:2]:
-            return arr, False
+            return arr[..., None], False  # a plane applies to every channel
         raise ShapeError(
             f"{name} must have src1's shape {like.shape} (or its rows and columns), got {arr.shape}"
         )
@@ -353,26 +353,28 @@ def _arith(op: str, src1: ArrayLike, src2: Any, dtype: int, scale: float = 1.0) 
     b, is_scalar = _operand(src2, a, "src2")
     depth = _depth(dtype, a.dtype)
     wt = _work_type(a, b, is_scalar, op, depth)
-    if wt is None:  # exact integer arithmetic (int64 holds every uint16 result)
-        x, y = a.astype(np.int64), b.astype(np.int64)
-        r: NDArray = x + y if op == "add" else x - y
-        if depth.kind == "f":
-            return r.astype(depth)
-        info = np.iinfo(depth)
-        return np.clip(r, info.min, info.max).astype(depth)
-    x = a.astype(wt)
-    y = b.astype(wt)
-    if op == "add":
-        r = x + y
-    elif op == "subtract":
-        r = x - y
-    elif is_scalar:
-        r = x * (y * wt.type(scale))
-    else:
-        r = (x * wt.type(scale)) * y
-    if r.shape != a.shape:
-        r = np.broadcast_to(r, np.broadcast_shapes(r.shape, a.shape))
-    return _saturate(r, depth)
+    shape = np.broadcast_shapes(a.shape, b.shape)
+
+    def compute(x: NDArray, y: NDArray) -> NDArray:
+        if wt is None:  # exact integer arithmetic (int64 holds every uint16 result)
+            xi, yi = x.astype(np.int64), y.astype(np.int64)
+            r = xi + yi if op == "add" else xi - yi
+            if depth.kind == "f":
+                return r.astype(depth)
+            info = np.iinfo(depth)
+            return np.clip(r, info.min, info.max).astype(depth)
+        xw, yw = x.astype(wt), y.astype(wt)
+        if op == "add":
+            r = xw + yw
+        elif op == "subtract":
+            r = xw - yw
+        elif is_scalar:
+            r = xw * (yw * wt.type(scale))
+        else:
+            r = (xw * wt.type(scale)) * yw
+        return _saturate(r, depth)
+
+    return map_bands(compute, (a, b), shape, depth)
 
 
 def add(
@@ -445,13 +447,15 @@ def addWeighted(
     )
     wt = _F64 if _F64 in (a.dtype, b.dtype) else _F32
     fma = fma64 if wt == _F64 else fma32
-    x, y = a.astype(wt), b.astype(wt)
     al, be, ga = wt.type(al), wt.type(be), wt.type(ga)
-    if _row_length(a) < (_SIMD_F64 if wt == _F64 else _SIMD_F32):
-        r = fma(x, al, y * be) + ga
-    else:
-        r = fma(x, al, fma(y, be, ga))
-    return _finish(_saturate(r, depth), dst, None)
+    short = _row_length(a) < (_SIMD_F64 if wt == _F64 else _SIMD_F32)
+
+    def blend(x: NDArray, y: NDArray) -> NDArray:
+        x, y = x.astype(wt), y.astype(wt)
+        r = fma(x, al, y * be) + ga if short else fma(x, al, fma(y, be, ga))
+        return _saturate(r, depth)
+
+    return _finish(map_bands(blend, (a, b), a.shape, depth), dst, None)
 
 
 def PSNR(src1: ArrayLike, src2: ArrayLike, R: float = 255.0) -> float:

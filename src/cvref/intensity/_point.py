@@ -13,7 +13,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from cvref._core.bands import map_rows
+from cvref._core.bands import BAND_ELEMENTS, map_rows
 from cvref._core.dtypes import dtype_max, dtype_range, is_integer, saturate
 from cvref._core.validate import check_choice, check_image, check_real
 from cvref.intensity._lut import apply_lut
@@ -333,23 +333,32 @@ def gamma_correct(image: ArrayLike, gamma: float, *, gain: float | None = None) 
             )
         if a == 1.0 and g in (0.5, 1.0, 2.0):  # correctly rounded in the image's dtype
             return {0.5: np.sqrt, 1.0: np.copy, 2.0: np.square}[g](img)
+        return _float_power(img, g, a)
+    if gain is None:
+        return _pointwise(img, lambda x: top * (x / top) ** g)
+    return _pointwise(img, lambda x: a * x**g)
 
-        def law(x: NDArray[np.float64]) -> NDArray[np.float64]:
+
+def _float_power(img: NDArray, g: float, a: float) -> NDArray:
+    """``a * img ** g`` in float64, band by band, rounded once to the image's dtype."""
+    src = np.ascontiguousarray(img).reshape(-1)
+    out = np.empty(src.size, img.dtype)
+    band = BAND_ELEMENTS // 2  # three float64 passes per band stay in L2
+    scratch = np.empty(min(band, src.size), np.float64)
+    with np.errstate(divide="ignore"):
+        for start in range(0, src.size, band):
+            part = src[start : start + band]
+            x = scratch[: part.size]
             if img.dtype == np.float64:
-                np.power(x, g, out=x)
-            else:
-                with np.errstate(divide="ignore"):
-                    np.log(x, out=x)
+                np.power(part, g, out=x)
+            else:  # dtype= makes the float64 loop run (the float32 one would be chosen)
+                np.log(part, out=x, dtype=np.float64)
                 x *= g
                 np.exp(x, out=x)
             if a != 1.0:
                 x *= a
-            return x
-
-        return map_rows(img, law)
-    if gain is None:
-        return _pointwise(img, lambda x: top * (x / top) ** g)
-    return _pointwise(img, lambda x: a * x**g)
+            out[start : start + part.size] = x
+    return out.reshape(img.shape)
 
 
 _RECONSTRUCT = ("floor", "midpoint", "spread")

@@ -122,6 +122,18 @@ register(
 
 # --- core vs scikit-image ---------------------------------------------------------------
 
+
+def _gamma_vs_skimage(dtypes: tuple[str, ...], **kw: Any) -> Entry:
+    return Entry(
+        "gamma_correct",
+        "skimage",
+        lambda i, g: core.gamma_correct(i, g),
+        lambda i, g: _skimage().exposure.adjust_gamma(i, g),
+        image_cases(dtypes=dtypes, g=gammas),
+        **kw,
+    )
+
+
 register(
     Entry(
         "negative",
@@ -131,32 +143,17 @@ register(
         image_cases(dtypes=ALL, overrange=True, nonfinite=True),
         bench=Bench(one_image),
     ),
-    Entry(
-        "gamma_correct",
-        "skimage",
-        lambda i, g: core.gamma_correct(i, g),
-        lambda i, g: _skimage().exposure.adjust_gamma(i, g),
-        image_cases(dtypes=("uint8", "float64"), g=gammas),
-        bench=Bench(lambda i: Case((i, 0.45))),
-    ),
-    Entry(
-        "gamma_correct",
-        "skimage",
-        lambda i, g: core.gamma_correct(i, g),
-        lambda i, g: _skimage().exposure.adjust_gamma(i, g),
-        image_cases(dtypes=("uint16",), g=gammas),
+    _gamma_vs_skimage(("uint8", "float64"), bench=Bench(lambda i: Case((i, 0.45)))),
+    _gamma_vs_skimage(
+        ("uint16",),
         variant="skimage-uint16",
         tier=Divergent(max_abs=1),
         reason="scikit-image truncates uint16 results toward zero, cvref rounds half to even: "
         "results differ by one level where the fraction is >= 0.5",
         witness=Case((_ramp("uint16"), 0.5), label="every uint16 level"),
     ),
-    Entry(
-        "gamma_correct",
-        "skimage",
-        lambda i, g: core.gamma_correct(i, g),
-        lambda i, g: _skimage().exposure.adjust_gamma(i, g),
-        image_cases(dtypes=("float32",), g=gammas),
+    _gamma_vs_skimage(
+        ("float32",),
         variant="skimage-float32",
         tier=Close(rtol=2e-6, atol=1.2e-7),
         reason="scikit-image evaluates float32 ** gamma in float32 with gamma rounded to float32 "
