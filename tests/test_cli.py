@@ -83,6 +83,7 @@ def test_bench_smoke_on_the_smallest_size(tmp_path):
     lut = [r for r in rows if r["entry"] == "LUT/opencv"]
     assert {"cvref", "cv2 1T", "cv2"} <= set(lut[0]["contenders"])
     assert (tmp_path / "bench.md").exists()
+    assert (tmp_path / "bench.png").stat().st_size > 1000
 
 
 def test_list(capsys):

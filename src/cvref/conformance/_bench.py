@@ -186,6 +186,8 @@ def _plot(rows: list[BenchRow], path: Path) -> Path | None:
     try:
         import matplotlib
 
+        if not hasattr(matplotlib, "__version__"):  # a stand-in some packages register
+            raise ImportError("matplotlib")
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
