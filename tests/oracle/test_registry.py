@@ -30,7 +30,10 @@ def test_every_compat_function_is_registered():
         missing = [
             n
             for n in module.__all__
-            if callable(getattr(module, n)) and (oracle, n) not in registered
+            # classes (CLAHE) are checked through their factory (createCLAHE)
+            if callable(getattr(module, n))
+            and not isinstance(getattr(module, n), type)
+            and (oracle, n) not in registered
         ]
         assert not missing, f"compat {oracle} functions without a registry entry: {missing}"
 

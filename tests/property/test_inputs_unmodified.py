@@ -10,6 +10,7 @@ import pytest
 from hypothesis import given, settings
 
 from cvref.conformance import registered, resolve
+from cvref.conformance._registry import bound
 from cvref.conformance._runner import same_inputs
 
 ENTRIES = registered()
@@ -17,7 +18,7 @@ ENTRIES = registered()
 
 @pytest.mark.parametrize("entry", ENTRIES, ids=[e.name for e in ENTRIES])
 def test_candidate_leaves_inputs_untouched(entry):
-    candidate = resolve(entry.candidate)
+    candidate = bound(entry, resolve(entry.candidate))
 
     @settings(max_examples=10)
     @given(entry.cases())

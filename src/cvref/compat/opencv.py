@@ -43,8 +43,11 @@ from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32, fma64
 from cvref._core.validate import check_array, check_image, check_real
 from cvref.intensity import apply_lut
+from cvref.intensity._clahe import _tiles, clip_histograms, interpolate_tiles, tile_histograms
+from cvref.intensity._histogram import count_levels
 
 __all__ = [
+    "CLAHE",
     "CV_8U",
     "CV_16U",
     "CV_32F",
@@ -58,7 +61,10 @@ __all__ = [
     "add",
     "addWeighted",
     "bitwise_not",
+    "calcHist",
     "convertScaleAbs",
+    "createCLAHE",
+    "equalizeHist",
     "multiply",
     "normalize",
     "subtract",
@@ -486,3 +492,147 @@ def PSNR(src1: ArrayLike, src2: ArrayLike, R: float = 255.0) -> float:
     if a.dtype != np.float64:
         total = math.sqrt(total) ** 2
     return 20.0 * math.log10(r / (math.sqrt(total / a.size) + _DBL_EPSILON))
+
+
+def equalizeHist(src: ArrayLike, dst: NDArray | None = None) -> NDArray:
+    """``cv2.equalizeHist``: histogram equalisation of a uint8 gray image.
+
+    With v0 the lowest occurring level, ``scale = float32(255) / float32(N - h[v0])``
+    and ``lut[v] = round(float32(c(v) - h[v0]) * scale)`` (float32, half to even),
+    ``lut[v0] = 0``; a constant image is returned unchanged.
+    """
+    img = check_image(src, "src", dtypes=(np.uint8,), channels=1)
+    if img.ndim == 3:
+        img = img[..., 0]
+    counts = count_levels(img)
+    first = int(np.flatnonzero(counts)[0])
+    h0 = int(counts[first])
+    if h0 == img.size:
+        return _finish(img.copy(), dst, None)
+    scale = np.float32(255) / np.float32(img.size - h0)
+    cum = (np.cumsum(counts) - h0).astype(np.float32)
+    lut = _saturate(cum * scale, np.dtype(np.uint8))
+    lut[: first + 1] = 0
+    return _finish(apply_lut(img, lut), dst, None)
+
+
+def calcHist(
+    images: Any,
+    channels: Any,
+    mask: ArrayLike | None,
+    histSize: Any,
+    ranges: Any,
+    hist: NDArray | None = None,
+    accumulate: bool = False,
+) -> NDArray:
+    """``cv2.calcHist``: a 1-D or 2-D histogram of uniform bins, float32.
+
+    Parameters
+    ----------
+    images : sequence of (H, W) or (H, W, C) ndarray of uint8, uint16 or float32
+        Images of one size; their channels are numbered consecutively.
+    channels : sequence of int
+        One channel index per histogram dimension.
+    mask : (H, W) ndarray of uint8 or None
+        Only pixels where it is non-zero count.
+    histSize : sequence of int
+        Bins per dimension.
+    ranges : sequence of float
+        ``[lo0, hi0, lo1, hi1, ...]``; the upper edge is excluded.
+    hist : ndarray, optional
+        Added to when `accumulate` is true.
+
+    Returns
+    -------
+    (histSize[0],) or (histSize[0], histSize[1]) ndarray of float32
+        (OpenCV 5.1 returns a 1-D array for one dimension; 4.x returned (n, 1).)
+    """
+    imgs = [check_image(im, "images", dtypes=(np.uint8, np.uint16, np.float32)) for im in images]
+    if not imgs or any(im.shape[:2] != imgs[0].shape[:2] for im in imgs):
+        raise ShapeError("images must be a non-empty sequence of images of one size")
+    planes = [
+        im[..., c] if im.ndim == 3 else im
+        for im in imgs
+        for c in range(im.shape[2] if im.ndim == 3 else 1)
+    ]
+    chans = [int(c) for c in channels]
+    sizes = [int(n) for n in histSize]
+    bounds = [float(r) for r in ranges]
+    dims = len(chans)
+    if dims not in (1, 2) or len(sizes) != dims or len(bounds) != 2 * dims:
+        raise ValueError(
+            "calcHist takes 1 or 2 dimensions: channels, histSize and ranges must have "
+            f"1/1/2 or 2/2/4 entries, got {chans}, {sizes}, {bounds}"
+        )
+    if any(c < 0 or c >= len(planes) for c in chans):
+        raise ValueError(f"channels must index the {len(planes)} channel(s) of images, got {chans}")
+    m = _mask(mask, planes[0])
+    keep = np.ones(planes[0].shape, bool) if m is None else m.copy()
+    index = np.zeros(planes[0].shape, np.intp)
+    for d, (c, n) in enumerate(zip(chans, sizes, strict=True)):
+        lo, hi = bounds[2 * d], bounds[2 * d + 1]
+        v = planes[c]
+        if v.dtype == np.float32:
+            b = np.floor((v.astype(np.float64) - lo) * (n / (hi - lo)))
+        else:
+            b = np.floor((v.astype(np.float64) - lo) * (n / (hi - lo)))
+        keep &= (b >= 0) & (b < n)
+        index = index * n + np.clip(b, 0, n - 1).astype(np.intp)
+    counts = np.bincount(index[keep], minlength=int(np.prod(sizes))).astype(np.float32)
+    out = counts.reshape(sizes)
+    if accumulate and hist is not None:
+        out = (np.asarray(hist, dtype=np.float32).reshape(out.shape) + out).astype(np.float32)
+    return out
+
+
+class CLAHE:
+    """The object ``cv2.createCLAHE`` returns: ``apply``, clip limit and tile grid accessors.
+
+    ``apply`` follows `cvref.intensity.clahe` with OpenCV's float32 arithmetic: the
+    tile maps are ``round(float32(c(v)) * (float32(L - 1) / float32(area)))`` and the
+    bilinear blend is evaluated in float32.
+    """
+
+    def __init__(self, clipLimit: float = 40.0, tileGridSize: tuple[int, int] = (8, 8)) -> None:
+        self.setClipLimit(clipLimit)
+        self.setTilesGridSize(tileGridSize)
+
+    def getClipLimit(self) -> float:
+        """The clip limit, a multiple of the mean bin count."""
+        return self._clip
+
+    def setClipLimit(self, clipLimit: float) -> None:
+        """Set the clip limit; <= 0 disables clipping."""
+        self._clip = check_real(clipLimit, "clipLimit")
+
+    def getTilesGridSize(self) -> tuple[int, int]:
+        """The grid as (cols, rows), OpenCV's order."""
+        return self._grid
+
+    def setTilesGridSize(self, tileGridSize: tuple[int, int]) -> None:
+        """Set the grid, given as (cols, rows)."""
+        cols, rows = _tiles(tuple(tileGridSize))
+        self._grid = (cols, rows)
+
+    def collectGarbage(self) -> None:
+        """Nothing to release (OpenCV frees its buffers here)."""
+
+    def apply(self, src: ArrayLike, dst: NDArray | None = None) -> NDArray:
+        """Equalise `src`, a (H, W) uint8 or uint16 image."""
+        img = check_image(src, "src", dtypes=(np.uint8, np.uint16), channels=1)
+        if img.ndim == 3:
+            img = img[..., 0]
+        tiles = (self._grid[1], self._grid[0])
+        counts, th, tw = tile_histograms(img, tiles)
+        area = th * tw
+        counts = clip_histograms(counts, self._clip, area)
+        levels = counts.shape[1]
+        scale = np.float32(levels - 1) / np.float32(area)
+        luts = _saturate(np.cumsum(counts, axis=1).astype(np.float32) * scale, img.dtype)
+        out = interpolate_tiles(img, luts, tiles, (th, tw), np.float32)
+        return _finish(out, dst, None)
+
+
+def createCLAHE(clipLimit: float = 40.0, tileGridSize: tuple[int, int] = (8, 8)) -> CLAHE:
+    """``cv2.createCLAHE``: a `CLAHE` object (tileGridSize is (cols, rows))."""
+    return CLAHE(clipLimit, tileGridSize)

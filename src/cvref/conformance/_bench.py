@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from cvref.conformance._registry import Case, Entry, resolve
+from cvref.conformance._registry import Case, Entry, bound, resolve
 from cvref.conformance.strategies import make_image
 
 __all__ = ["SIZES", "BenchRow", "bench_entry", "parse_size", "write_bench"]
@@ -105,8 +105,8 @@ def bench_entry(
     """Time one entry (candidate vs oracle) at every size, dtype and channel count."""
     if entry.bench is None:
         return []
-    candidate = resolve(entry.candidate)
-    oracle = resolve(entry.reference)
+    candidate = bound(entry, resolve(entry.candidate))
+    oracle = bound(entry, resolve(entry.reference))
     cv2 = None
     if entry.oracle == "opencv":
         import cv2

@@ -103,6 +103,14 @@ def resolve(target: str | Callable[..., Any]) -> Callable[..., Any]:
     raise ImportError(f"cannot resolve {target!r}")
 
 
+def bound(entry: Entry, fn: Callable[..., Any]) -> Callable[..., Any]:
+    """`fn` as the entry calls it (through ``entry.call`` when there is one)."""
+    if entry.call is None:
+        return fn
+    call = entry.call
+    return lambda *args, **kwargs: call(fn, *args, **kwargs)
+
+
 @dataclass(frozen=True)
 class Entry:
     """One (op, oracle) pair of the registry.
@@ -139,6 +147,10 @@ class Entry:
         For OpenCV: run the oracle with IPP on or off (None: the library default).
     bench : Bench, optional
         How to time it.
+    call : callable, optional
+        ``call(fn, *args, **kwargs)`` turns a resolved side into a result when the
+        op is not a plain call, e.g. ``lambda f, img, c, g: f(c, g).apply(img)`` for a
+        factory such as ``createCLAHE``. Applied to both sides.
     """
 
     op: str
@@ -154,6 +166,7 @@ class Entry:
     compat: str | None = None
     ipp: bool | None = None
     bench: Bench | None = None
+    call: Callable[..., Any] | None = None
 
     def __post_init__(self) -> None:
         if self.oracle not in ORACLES:

@@ -15,7 +15,7 @@ import numpy as np
 from hypothesis import HealthCheck, given, seed, settings
 
 from cvref.conformance._compare import Comparison, compare
-from cvref.conformance._registry import Case, Entry, resolve
+from cvref.conformance._registry import Case, Entry, bound, resolve
 from cvref.conformance._tiers import Divergent
 
 __all__ = ["PROFILES", "EntryResult", "check_entry", "same_inputs"]
@@ -173,8 +173,8 @@ def check_entry(
     result = EntryResult(entry.name, entry.op, entry.oracle, str(entry.tier), entry.reason)
     start = time.perf_counter()
     try:
-        cand = candidate if candidate is not None else resolve(entry.candidate)
-        ref = resolve(entry.reference)
+        cand = bound(entry, candidate if candidate is not None else resolve(entry.candidate))
+        ref = bound(entry, resolve(entry.reference))
         for case in entry.examples:
             cmp, verdict = run_case(entry, case, cand, ref)
             result.add(cmp, case)

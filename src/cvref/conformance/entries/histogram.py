@@ -1,0 +1,184 @@
+"""Histograms, equalisation and CLAHE against OpenCV and scikit-image."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from hypothesis import strategies as st
+
+from cvref import intensity as core
+from cvref.conformance._registry import Bench, Case, Entry, register
+from cvref.conformance._tiers import Divergent, Lsb
+from cvref.conformance.entries._common import image_cases, one_image
+from cvref.conformance.strategies import images, make_image
+
+CV = "cvref.compat.opencv."
+U8 = ("uint8",)
+INTEGER = ("uint8", "uint16")
+
+
+def _edge_images(dtype: str) -> tuple[Case, ...]:
+    """Constant, single-pixel, two-level, 1xN and Nx1 images."""
+    top = np.iinfo(dtype).max
+    two = np.zeros((6, 7), dtype)
+    two[::2] = top // 3
+    return (
+        Case((np.full((5, 6), 7, dtype),), label="constant"),
+        Case((np.array([[top // 2]], dtype),), label="1x1"),
+        Case((two,), label="two levels"),
+        Case((make_image((1, 1001), dtype, "uniform", 3),), label="1x1001"),
+        Case((make_image((301, 1), dtype, "uniform", 4),), label="301x1"),
+    )
+
+
+@st.composite
+def _clahe_cases(draw: st.DrawFn, dtypes: tuple[str, ...] = INTEGER) -> Case:
+    img = draw(images(dtypes=dtypes, channels=(1,), max_side=48))
+    clip = draw(st.sampled_from([0.0, 0.5, 1.0, 2.0, 4.0, 40.0]) | st.floats(0, 50))
+    grid = (draw(st.integers(1, 16)), draw(st.integers(1, 16)))  # (cols, rows) as OpenCV
+    return Case((img, clip, grid))
+
+
+def _clahe_examples() -> tuple[Case, ...]:
+    return (
+        Case((make_image((257, 311), "uint8", "uniform", 5), 2.0, (8, 8)), label="257x311, 8x8"),
+        Case((make_image((300, 401), "uint16", "narrow", 6), 4.0, (4, 6)), label="300x401 u16"),
+        Case((make_image((64, 70), "uint8", "ramp", 7), 40.0, (8, 8)), label="64x70 ramp"),
+        Case((make_image((5, 5), "uint8", "uniform", 8), 2.0, (8, 8)), label="5x5, 8x8 grid"),
+        Case((make_image((9, 1001), "uint8", "uniform", 9), 0.0, (16, 16)), label="9x1001"),
+    )
+
+
+def _apply_clahe(factory: Any, image: np.ndarray, clip: float, grid: tuple[int, int]) -> Any:
+    return factory(clip, grid).apply(image)
+
+
+def _core_clahe(image: np.ndarray, clip: float, grid: tuple[int, int]) -> np.ndarray:
+    return core.clahe(image, clip_limit=clip, tiles=(grid[1], grid[0]))
+
+
+def _cv2_clahe(image: np.ndarray, clip: float, grid: tuple[int, int]) -> np.ndarray:
+    import cv2
+
+    return cv2.createCLAHE(clip, grid).apply(image)
+
+
+@st.composite
+def _calchist_cases(draw: st.DrawFn) -> Case:
+    img = draw(images(dtypes=INTEGER, channels=(1, 3)))
+    channels = 1 if img.ndim == 2 else img.shape[2]
+    top = float(np.iinfo(img.dtype).max) + 1
+    dims = draw(st.sampled_from([1, 2])) if channels > 1 else 1
+    chans = draw(st.lists(st.integers(0, channels - 1), min_size=dims, max_size=dims))
+    sizes = [draw(st.sampled_from([256, 16, 7, 1, 100])) for _ in range(dims)]
+    ranges: list[float] = []
+    for _ in range(dims):
+        ranges += [0.0, top]
+    mask = None
+    if draw(st.booleans()):
+        seed = draw(st.integers(0, 2**32 - 1))
+        mask = (np.random.default_rng(seed).random(img.shape[:2]) < 0.5).astype(np.uint8)
+    return Case(([img], chans, mask, sizes, ranges))
+
+
+register(
+    Entry(
+        "equalizeHist",
+        "opencv",
+        CV + "equalizeHist",
+        "cv2.equalizeHist",
+        image_cases(dtypes=U8, channels=(1,)),
+        compat="equalizeHist",
+        examples=_edge_images("uint8"),
+        bench=Bench(one_image, dtypes=U8, channels=(1,)),
+    ),
+    Entry(
+        "createCLAHE",
+        "opencv",
+        CV + "createCLAHE",
+        "cv2.createCLAHE",
+        lambda: _clahe_cases(),
+        compat="createCLAHE",
+        call=_apply_clahe,
+        examples=_clahe_examples(),
+        bench=Bench(lambda i: Case((i, 2.0, (8, 8))), dtypes=U8, channels=(1,)),
+    ),
+    Entry(
+        "calcHist",
+        "opencv",
+        CV + "calcHist",
+        "cv2.calcHist",
+        lambda: _calchist_cases(),
+        compat="calcHist",
+        bench=Bench(lambda i: Case(([i], [0], None, [256], [0, 256])), dtypes=U8, channels=(1,)),
+    ),
+    Entry(
+        "equalize_hist",
+        "opencv",
+        core.equalize_hist,
+        "cv2.equalizeHist",
+        image_cases(dtypes=U8, channels=(1,)),
+        examples=_edge_images("uint8"),
+        tier=Lsb(1, 1e-3),
+        reason="cv2.equalizeHist scales by float32(255) / float32(N - h[v0]) and rounds the "
+        "float32 product; cvref rounds the exact ratio. Ties round apart by one level "
+        "(measured: 1.1e-4 of pixels of random images)",
+        bench=Bench(one_image, dtypes=U8, channels=(1,)),
+    ),
+    Entry(
+        "clahe",
+        "opencv",
+        _core_clahe,
+        _cv2_clahe,
+        lambda: _clahe_cases(),
+        examples=_clahe_examples(),
+        tier=Lsb(1, 0.02),
+        reason="OpenCV rounds its tile maps from float32 products and blends the four maps in "
+        "float32; cvref rounds the maps exactly and blends in float64. Where float32 rounding "
+        "crosses a .5 tie they differ by one level (measured: 0.56% of pixels of random images; "
+        "cvref.compat.opencv.createCLAHE is exact)",
+        bench=Bench(lambda i: Case((i, 2.0, (8, 8))), dtypes=U8, channels=(1,)),
+    ),
+)
+
+
+def _two_level(n: int) -> np.ndarray:
+    img = np.zeros((1, n), np.uint8)
+    img[0, -1] = 255
+    return img
+
+
+def _skimage_equalize_as_levels(image: np.ndarray) -> np.ndarray:
+    from skimage import exposure
+
+    return np.rint(exposure.equalize_hist(image) * 255)
+
+
+register(
+    Entry(
+        "equalize_hist",
+        "skimage",
+        lambda i: core.equalize_hist(i, method="skimage"),
+        "skimage.exposure.equalize_hist",
+        image_cases(dtypes=INTEGER, channels=(1,)),
+        examples=_edge_images("uint8")[1:],
+        bench=Bench(one_image, dtypes=U8, channels=(1,)),
+    ),
+    Entry(
+        "equalize_hist",
+        "skimage",
+        core.equalize_hist,
+        _skimage_equalize_as_levels,
+        image_cases(dtypes=U8, channels=(1,)),
+        variant="skimage-vs-opencv-method",
+        tier=Divergent(max_abs=255, check_dtype=False),
+        reason="the OpenCV definition maps the darkest level to 0 and rescales by N - h[v0]; "
+        "scikit-image maps level v to c(v) / N, so its darkest level lands at h[v0] / N. They "
+        "agree when h[v0] is small (camera: 0 levels apart) and differ most when the darkest "
+        "level dominates: astronaut-gray 28 levels, a 1000-pixel image with one bright pixel "
+        "255 levels (the witness); a constant image stays as it is under OpenCV's rule and "
+        "becomes white under scikit-image's",
+        witness=Case((_two_level(1000),), label="999 black pixels, one white"),
+    ),
+)
