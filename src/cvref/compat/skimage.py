@@ -34,6 +34,9 @@ from cvref.intensity import apply_lut, negative
 __all__ = [
     "adjust_gamma",
     "adjust_log",
+    "cumulative_distribution",
+    "equalize_hist",
+    "histogram",
     "img_as_float",
     "img_as_ubyte",
     "img_as_uint",
@@ -313,3 +316,86 @@ def peak_signal_noise_ratio(
     err = mean_squared_error(a, b)
     with np.errstate(divide="ignore"):
         return np.float64(10 * np.log10(float(data_range) ** 2 / err))
+
+
+def _one_histogram(img: NDArray, nbins: int, source_range: str) -> tuple[NDArray, NDArray]:
+    if img.dtype.kind in "ui":
+        if source_range == "image":
+            lo, hi = int(np.min(img)), int(np.max(img))
+        else:
+            info = np.iinfo(img.dtype)
+            lo, hi = int(info.min), int(info.max)
+        counts = np.bincount((img.reshape(-1).astype(np.int64) - lo), minlength=hi - lo + 1)
+        return counts, np.arange(lo, hi + 1)
+    value_range = None if source_range == "image" else (-1, 1)
+    counts, edges = np.histogram(img, bins=nbins, range=value_range)
+    return counts, (edges[:-1] + edges[1:]) / 2.0
+
+
+def histogram(
+    image: ArrayLike,
+    nbins: int = 256,
+    source_range: str = "image",
+    normalize: bool = False,
+    *,
+    channel_axis: int | None = None,
+) -> tuple[NDArray, NDArray]:
+    """``skimage.exposure.histogram``: (counts, bin centres).
+
+    Integer images get one bin per integer from their min to max ('image') or over
+    the dtype's range ('dtype'), whatever `nbins` says; float images `nbins` equal
+    bins over [min, max] ('image') or [-1, 1] ('dtype'). With `channel_axis`, one row
+    of counts per channel over a common range.
+    """
+    img = _image(image)
+    if source_range not in ("image", "dtype"):
+        raise ValueError(f"source_range must be 'image' or 'dtype', got {source_range!r}")
+    if channel_axis is None:
+        counts, centres = _one_histogram(img, nbins, source_range)
+    else:
+        planes = np.moveaxis(img, channel_axis, -1)
+        if img.dtype.kind in "ui" and source_range == "image":
+            lo, hi = int(np.min(img)), int(np.max(img))
+            rows = [
+                np.bincount(planes[..., c].reshape(-1).astype(np.int64) - lo, minlength=hi - lo + 1)
+                for c in range(planes.shape[-1])
+            ]
+            counts, centres = np.stack(rows), np.arange(lo, hi + 1)
+        elif img.dtype.kind in "ui":
+            rows = [
+                _one_histogram(planes[..., c], nbins, "dtype")[0] for c in range(planes.shape[-1])
+            ]
+            counts, centres = np.stack(rows), _one_histogram(planes[..., 0], nbins, "dtype")[1]
+        else:
+            value_range = (np.min(img), np.max(img)) if source_range == "image" else (-1, 1)
+            rows = []
+            for c in range(planes.shape[-1]):
+                row, edges = np.histogram(planes[..., c], bins=nbins, range=value_range)
+                rows.append(row)
+            counts, centres = np.stack(rows), (edges[:-1] + edges[1:]) / 2.0
+    if normalize:
+        with np.errstate(invalid="ignore", divide="ignore"):  # no value in range: NaN, as skimage
+            counts = counts / np.sum(counts, axis=-1, keepdims=counts.ndim > 1)
+    return counts, centres
+
+
+def cumulative_distribution(image: ArrayLike, nbins: int = 256) -> tuple[NDArray, NDArray]:
+    """``skimage.exposure.cumulative_distribution``: (cdf, bin centres), the cdf in the
+    image's float type (float64 for integers)."""
+    img = _image(image)
+    counts, centres = histogram(img, nbins)
+    cum = np.cumsum(counts)
+    return (cum / cum[-1]).astype(_float_type(img.dtype)), centres
+
+
+def equalize_hist(image: ArrayLike, nbins: int = 256, mask: ArrayLike | None = None) -> NDArray:
+    """``skimage.exposure.equalize_hist``: the cdf interpolated at every pixel (float,
+    in (0, 1]); with `mask`, the cdf of the masked pixels only."""
+    img = _image(image)
+    if mask is not None:
+        sel = np.asarray(mask, dtype=bool)
+        cdf, centres = cumulative_distribution(img[sel], nbins)
+    else:
+        cdf, centres = cumulative_distribution(img, nbins)
+    out = np.interp(img.reshape(-1), centres, cdf).reshape(img.shape)
+    return out.astype(_float_type(img.dtype))

@@ -95,8 +95,46 @@ def _as_array(value: Any) -> np.ndarray:
     return np.asarray(value)
 
 
+def _is_parts(value: Any) -> bool:
+    """A tuple of several outputs, e.g. (counts, bin_centres)."""
+    return isinstance(value, tuple) and any(isinstance(v, (np.ndarray, tuple, list)) for v in value)
+
+
+def flat_values(value: Any) -> np.ndarray:
+    """All elements of an output (or of a tuple of outputs) as one float64 vector."""
+    if _is_parts(value):
+        return np.concatenate([flat_values(v) for v in value]) if value else np.zeros(0)
+    return _as_array(value).astype(np.float64).reshape(-1)
+
+
+def _combine(parts: list[Comparison]) -> Comparison:
+    shape = tuple(p.shape for p in parts)
+    oracle_shape = tuple(p.oracle_shape for p in parts)
+    size = sum(p.size for p in parts)
+    worst_part = max(range(len(parts)), key=lambda i: parts[i].max_abs) if parts else 0
+    w = parts[worst_part] if parts else None
+    diffs = [p.abs_diff.reshape(-1) for p in parts if p.abs_diff is not None]
+    return Comparison(
+        shape=shape,  # type: ignore[arg-type]
+        oracle_shape=oracle_shape,  # type: ignore[arg-type]
+        dtype=",".join(p.dtype for p in parts),
+        oracle_dtype=",".join(p.oracle_dtype for p in parts),
+        size=size if all(p.same_shape for p in parts) else 0,
+        max_abs=max((p.max_abs for p in parts), default=0.0),
+        mean_abs=(sum(p.mean_abs * p.size for p in parts) / size) if size else 0.0,
+        n_diff=sum(p.n_diff for p in parts),
+        n_over_1=sum(p.n_over_1 for p in parts),
+        worst=(worst_part, *w.worst) if w is not None and w.n_diff else (),
+        worst_values=w.worst_values if w is not None else (None, None),
+        abs_diff=np.concatenate(diffs) if diffs else None,
+    )
+
+
 def compare(candidate: Any, oracle: Any) -> Comparison:
     """Compare two outputs (arrays, scalars or sequences) element by element.
+
+    A tuple of outputs (``(counts, bin_centres)``) is compared part by part; the
+    worst location then starts with the part's index.
 
     Examples
     --------
@@ -104,6 +142,20 @@ def compare(candidate: Any, oracle: Any) -> Comparison:
     >>> c.max_abs, c.n_diff, c.worst
     (2.0, 1, (2,))
     """
+    if _is_parts(candidate) or _is_parts(oracle):
+        if not (_is_parts(candidate) and _is_parts(oracle)) or len(candidate) != len(oracle):
+            return Comparison(
+                shape=(len(candidate) if isinstance(candidate, tuple) else -1,),
+                oracle_shape=(len(oracle) if isinstance(oracle, tuple) else -1,),
+                dtype="tuple",
+                oracle_dtype="tuple",
+                size=0,
+                max_abs=np.inf,
+                mean_abs=np.inf,
+                n_diff=0,
+                n_over_1=0,
+            )
+        return _combine([compare(c, o) for c, o in zip(candidate, oracle, strict=True)])
     a = _as_array(candidate)
     b = _as_array(oracle)
     base = dict(shape=a.shape, oracle_shape=b.shape, dtype=str(a.dtype), oracle_dtype=str(b.dtype))

@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from cvref.conformance._compare import Comparison
+from cvref.conformance._compare import Comparison, flat_values
 
 __all__ = ["Close", "Divergent", "Exact", "Lsb", "Tier"]
 
@@ -108,8 +108,8 @@ class Close(Tier):
             return bad
         if cmp.n_diff == 0:
             return None
-        ref = np.abs(np.asarray(oracle, dtype=np.float64))
-        d = cmp.abs_diff
+        ref = np.abs(flat_values(oracle))
+        d = cmp.abs_diff.reshape(-1) if cmp.abs_diff is not None else np.zeros(0)
         bound = self.atol + self.rtol * np.where(np.isfinite(ref), ref, 0.0)
         over = d > bound
         if np.any(over):

@@ -162,6 +162,7 @@ register(
         lambda i: core.equalize_hist(i, method="skimage"),
         "skimage.exposure.equalize_hist",
         image_cases(dtypes=INTEGER, channels=(1,)),
+        variant="skimage-definition",
         examples=_edge_images("uint8")[1:],
         bench=Bench(one_image, dtypes=U8, channels=(1,)),
     ),
@@ -180,5 +181,65 @@ register(
         "255 levels (the witness); a constant image stays as it is under OpenCV's rule and "
         "becomes white under scikit-image's",
         witness=Case((_two_level(1000),), label="999 black pixels, one white"),
+    ),
+)
+
+
+SK = "cvref.compat.skimage."
+ALL = ("uint8", "uint16", "float32", "float64")
+
+
+@st.composite
+def _sk_histogram_cases(draw: st.DrawFn) -> Case:
+    img = draw(images(dtypes=ALL, channels=(1, 3), overrange=True))
+    kwargs: dict[str, Any] = {
+        "nbins": draw(st.sampled_from([256, 64, 7, 1])),
+        "source_range": draw(st.sampled_from(["image", "dtype"])),
+        "normalize": draw(st.booleans()),
+    }
+    if img.ndim == 3 and draw(st.booleans()):
+        kwargs["channel_axis"] = -1
+    return Case((img,), kwargs)
+
+
+@st.composite
+def _sk_equalize_cases(draw: st.DrawFn) -> Case:
+    img = draw(images(dtypes=ALL, channels=(1,), overrange=True))
+    kwargs: dict[str, Any] = {"nbins": draw(st.sampled_from([256, 64, 7]))}
+    if draw(st.booleans()):
+        seed = draw(st.integers(0, 2**32 - 1))
+        mask = np.random.default_rng(seed).random(img.shape) < 0.7
+        mask.flat[0] = True
+        kwargs["mask"] = mask
+    return Case((img,), kwargs)
+
+
+register(
+    Entry(
+        "histogram",
+        "skimage",
+        SK + "histogram",
+        "skimage.exposure.histogram",
+        lambda: _sk_histogram_cases(),
+        compat="histogram",
+        bench=Bench(one_image, channels=(1,)),
+    ),
+    Entry(
+        "cumulative_distribution",
+        "skimage",
+        SK + "cumulative_distribution",
+        "skimage.exposure.cumulative_distribution",
+        image_cases(dtypes=ALL, channels=(1,), overrange=True, nbins=st.sampled_from([256, 64, 7])),
+        compat="cumulative_distribution",
+    ),
+    Entry(
+        "equalize_hist",
+        "skimage",
+        SK + "equalize_hist",
+        "skimage.exposure.equalize_hist",
+        lambda: _sk_equalize_cases(),
+        compat="equalize_hist",
+        examples=_edge_images("uint16")[1:],
+        bench=Bench(one_image, channels=(1,)),
     ),
 )
