@@ -23,13 +23,12 @@ def test_candidate_leaves_inputs_untouched(entry):
     @settings(max_examples=10)
     @given(entry.cases())
     def check(case):
-        before = copy.deepcopy((case.args, case.kwargs))
+        inputs = {k: v for k, v in case.kwargs.items() if k not in entry.outputs}
+        before = copy.deepcopy((case.args, inputs))
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             candidate(*case.args, **case.kwargs)
-        assert same_inputs((case.args, case.kwargs), before), (
-            f"{entry.name} modified {case.describe()}"
-        )
+        assert same_inputs((case.args, inputs), before), f"{entry.name} modified {case.describe()}"
 
     check()
 

@@ -525,63 +525,101 @@ def calcHist(
     hist: NDArray | None = None,
     accumulate: bool = False,
 ) -> NDArray:
-    """``cv2.calcHist``: a 1-D or 2-D histogram of uniform bins, float32.
+    """``cv2.calcHist``: a histogram of uniform bins, float32.
 
     Parameters
     ----------
     images : sequence of (H, W) or (H, W, C) ndarray of uint8, uint16 or float32
-        Images of one size; their channels are numbered consecutively.
+        Images of one size and dtype; their channels are numbered consecutively.
     channels : sequence of int
         One channel index per histogram dimension.
-    mask : (H, W) ndarray of uint8 or None
+    mask : (H, W) ndarray of uint8 or bool, or None
         Only pixels where it is non-zero count.
     histSize : sequence of int
         Bins per dimension.
     ranges : sequence of float
-        ``[lo0, hi0, lo1, hi1, ...]``; the upper edge is excluded.
+        ``[lo0, hi0, lo1, hi1, ...]`` (``[]`` means [0, 256) for uint8). The upper
+        edge is excluded.
     hist : ndarray, optional
-        Added to when `accumulate` is true.
+        Overwritten (or, with `accumulate`, added to) and returned when it is float32
+        of the output's shape; otherwise a new array is returned.
+    accumulate : bool, optional
+        Add to `hist` instead of overwriting it.
 
     Returns
     -------
-    (histSize[0],) or (histSize[0], histSize[1]) ndarray of float32
+    (histSize[0],) or tuple(histSize) ndarray of float32
         (OpenCV 5.1 returns a 1-D array for one dimension; 4.x returned (n, 1).)
+
+    Notes
+    -----
+    Measured on OpenCV 5.1: the range ends are rounded to float32; with
+    ``a = n / (hi - lo)`` and ``b = -a * lo`` a value x goes to bin
+    ``floor(x * a + b)`` in float64, clamped to [0, n - 1], and counts unless
+    ``x < lo or x >= hi``. A one-dimensional histogram of a single-channel uint16
+    image without a mask takes a float32 path instead,
+    ``floor(float32(float32(x) * float32(a)) + float32(b))``. NaN passes the range
+    test and lands in the last bin, except on OpenCV's IPP path (one dimension, no
+    mask, single-channel float32 source, integral lo >= 0, hi - lo = n), which drops it.
     """
+    if isinstance(images, np.ndarray):
+        images = [images]
     imgs = [check_image(im, "images", dtypes=(np.uint8, np.uint16, np.float32)) for im in images]
-    if not imgs or any(im.shape[:2] != imgs[0].shape[:2] for im in imgs):
-        raise ShapeError("images must be a non-empty sequence of images of one size")
-    planes = [
-        im[..., c] if im.ndim == 3 else im
-        for im in imgs
-        for c in range(im.shape[2] if im.ndim == 3 else 1)
-    ]
+    if not imgs or any(
+        im.shape[:2] != imgs[0].shape[:2] or im.dtype != imgs[0].dtype for im in imgs
+    ):
+        raise ShapeError("images must be a non-empty sequence of images of one size and dtype")
+    planes: list[tuple[NDArray, bool]] = []  # (plane, whether its image has one channel)
+    for im in imgs:
+        n = 1 if im.ndim == 2 else im.shape[2]
+        planes += [(im if im.ndim == 2 else im[..., c], n == 1) for c in range(n)]
     chans = [int(c) for c in channels]
     sizes = [int(n) for n in histSize]
     bounds = [float(r) for r in ranges]
+    if not bounds and imgs[0].dtype == np.uint8:
+        bounds = [0.0, 256.0] * len(chans)
     dims = len(chans)
-    if dims not in (1, 2) or len(sizes) != dims or len(bounds) != 2 * dims:
+    if dims < 1 or len(sizes) != dims or len(bounds) != 2 * dims:
         raise ValueError(
-            "calcHist takes 1 or 2 dimensions: channels, histSize and ranges must have "
-            f"1/1/2 or 2/2/4 entries, got {chans}, {sizes}, {bounds}"
+            "channels, histSize and ranges must have d, d and 2d entries, "
+            f"got {chans}, {sizes}, {bounds}"
         )
     if any(c < 0 or c >= len(planes) for c in chans):
         raise ValueError(f"channels must index the {len(planes)} channel(s) of images, got {chans}")
-    m = _mask(mask, planes[0])
-    keep = np.ones(planes[0].shape, bool) if m is None else m.copy()
-    index = np.zeros(planes[0].shape, np.intp)
+    if any(n < 1 for n in sizes):
+        raise ValueError(f"histSize must be >= 1, got {sizes}")
+    m = _mask(mask, planes[0][0])
+    keep = np.ones(planes[0][0].shape, bool) if m is None else m.copy()
+    index = np.zeros(planes[0][0].shape, np.intp)
     for d, (c, n) in enumerate(zip(chans, sizes, strict=True)):
-        lo, hi = bounds[2 * d], bounds[2 * d + 1]
-        v = planes[c]
-        if v.dtype == np.float32:
-            b = np.floor((v.astype(np.float64) - lo) * (n / (hi - lo)))
+        lo32, hi32 = np.float32(bounds[2 * d]), np.float32(bounds[2 * d + 1])
+        if not lo32 < hi32:
+            raise ValueError(f"ranges must have lo < hi in every dimension, got {bounds}")
+        x, single = planes[c]
+        a = n / (float(hi32) - float(lo32))
+        b = -a * float(lo32)
+        if x.dtype == np.uint16 and dims == 1 and m is None and single:
+            t = (x.astype(np.float32) * np.float32(a)) + np.float32(b)
         else:
-            b = np.floor((v.astype(np.float64) - lo) * (n / (hi - lo)))
-        keep &= (b >= 0) & (b < n)
-        index = index * n + np.clip(b, 0, n - 1).astype(np.intp)
+            t = x.astype(np.float64) * a + b
+        with np.errstate(invalid="ignore"):
+            bins = np.where(np.isnan(t), n - 1, np.clip(np.floor(np.nan_to_num(t)), 0, n - 1))
+            inside = ~((x < lo32) | (x >= hi32))
+        if x.dtype == np.float32 and dims == 1 and m is None and single:
+            ipp = float(lo32) == np.floor(lo32) and lo32 >= 0 and float(hi32) - float(lo32) == n
+            if ipp:
+                inside &= ~np.isnan(x)
+        keep &= inside
+        index = index * n + bins.astype(np.intp)
     counts = np.bincount(index[keep], minlength=int(np.prod(sizes))).astype(np.float32)
     out = counts.reshape(sizes)
-    if accumulate and hist is not None:
-        out = (np.asarray(hist, dtype=np.float32).reshape(out.shape) + out).astype(np.float32)
+    shapes = [tuple(sizes)] + ([(sizes[0], 1)] if dims == 1 else [])
+    if isinstance(hist, np.ndarray) and hist.dtype == np.float32 and hist.shape in shapes:
+        if accumulate:
+            hist += out.reshape(hist.shape)
+        else:
+            hist[...] = out.reshape(hist.shape)
+        return hist
     return out
 
 

@@ -20,6 +20,8 @@ outputs; ``mean_squared_error`` squares float32 differences in float32.
 
 from __future__ import annotations
 
+import itertools
+import math
 import warnings
 from typing import Any
 
@@ -35,6 +37,7 @@ __all__ = [
     "adjust_gamma",
     "adjust_log",
     "cumulative_distribution",
+    "equalize_adapthist",
     "equalize_hist",
     "histogram",
     "img_as_float",
@@ -398,4 +401,130 @@ def equalize_hist(image: ArrayLike, nbins: int = 256, mask: ArrayLike | None = N
     else:
         cdf, centres = cumulative_distribution(img, nbins)
     out = np.interp(img.reshape(-1), centres, cdf).reshape(img.shape)
+    return out.astype(_float_type(img.dtype))
+
+
+_AHE_LEVELS = 16384  # equalize_adapthist works on 14-bit data
+
+
+def _ahe_kernel(kernel_size: Any, shape: tuple[int, ...]) -> list[int]:
+    if kernel_size is None:
+        return [max(s // 8, 1) for s in shape]
+    if isinstance(kernel_size, (int, float, np.integer, np.floating)):
+        return [int(kernel_size)] * len(shape)
+    sizes = [int(k) for k in kernel_size]
+    if len(sizes) != len(shape):
+        raise ValueError(f"Incorrect value of `kernel_size`: {kernel_size}")
+    if min(sizes) < 1:
+        raise ValueError(f"kernel_size must be >= 1 along every axis, got {kernel_size}")
+    return sizes
+
+
+def _ahe_clip(h: NDArray[np.int64], clim: int) -> None:
+    """scikit-image's clipping of one tile histogram, in place (never above `clim`)."""
+    nbins = h.size
+    over = h > clim
+    n_excess = int(h[over].sum()) - int(over.sum()) * clim
+    h[over] = clim
+    bin_incr = n_excess // nbins
+    upper = clim - bin_incr
+    low = h < upper
+    n_excess -= int(low.sum()) * bin_incr
+    h[low] += bin_incr
+    mid = (h >= upper) & (h < clim)
+    n_excess += int(h[mid].sum()) - int(mid.sum()) * clim
+    h[mid] = clim
+    while n_excess > 0:
+        before = n_excess
+        for index in range(nbins):
+            under = h < clim
+            step = max(1, int(under.sum()) // n_excess)
+            chosen = under[index::step]
+            part = h[index::step]
+            part[chosen] += 1
+            n_excess -= int(chosen.sum())
+            if n_excess <= 0:
+                break
+        if before == n_excess:
+            break
+
+
+def equalize_adapthist(
+    image: ArrayLike, kernel_size: Any = None, clip_limit: float = 0.01, nbins: int = 256
+) -> NDArray:
+    """``skimage.exposure.equalize_adapthist`` for gray images: scikit-image's CLAHE.
+
+    Steps (each measured on scikit-image 0.26 to be bit-exact): ``img_as_uint``, then
+    a stretch of the image's own [min, max] to 0 .. 16383 (rounded half to even; a
+    constant image is only clipped to 16383); ``nbins`` bins of width
+    ``1 + 16384 // nbins``; ``ceil(s / k)`` tiles of ``kernel_size`` k pixels per axis
+    (default ``s // 8``) aligned to the image, the last one reaching into the
+    mirrored padding; clipping at ``max(int(clip_limit * tile_pixels), 1)`` with
+    scikit-image's iterative redistribution; maps ``floor(c * 16383 / tile_pixels)``;
+    bilinear blending between the tiles whose centres surround the pixel, summed in
+    float32 and truncated to integers; and a final stretch of the result to [0, 1].
+
+    Returns
+    -------
+    ndarray of float64 (float32 for float32 input), in [0, 1]
+
+    Notes
+    -----
+    Colour (H, W, 3/4) input, which scikit-image equalises on the HSV value
+    channel, is not emulated yet; it raises.
+    """
+    img = _image(image)
+    if img.ndim != 2:
+        raise ShapeError(
+            f"image must be a 2-D gray image, got shape {img.shape} (colour images are "
+            "equalised on their HSV value, which this profile does not emulate yet)"
+        )
+    limit = check_real(clip_limit, "clip_limit")
+    if isinstance(nbins, bool) or not isinstance(nbins, (int, np.integer)) or nbins < 1:
+        raise ValueError(f"nbins must be an int >= 1, got {nbins!r}")
+    u = img_as_uint(img)
+    lo, hi = int(u.min()), int(u.max())
+    if hi > lo:
+        v = np.rint((u.astype(np.float64) - lo) / (hi - lo) * (_AHE_LEVELS - 1)).astype(np.int64)
+    else:
+        v = np.minimum(u.astype(np.int64), _AHE_LEVELS - 1)
+    ks = _ahe_kernel(kernel_size, img.shape)
+    tile_pixels = math.prod(ks)
+    bins = np.pad(
+        v,
+        [(k // 2, (k - s % k) % k + math.ceil(k / 2)) for k, s in zip(ks, img.shape, strict=True)],
+        mode="reflect",
+    ) // (1 + _AHE_LEVELS // nbins)
+    ns = [math.ceil(s / k) for k, s in zip(ks, img.shape, strict=True)]
+    (k0, k1), (n0, n1) = ks, ns
+    blocks = bins[k0 // 2 : k0 // 2 + n0 * k0, k1 // 2 : k1 // 2 + n1 * k1].reshape(n0, k0, n1, k1)
+    tile = np.arange(n0)[:, None, None, None] * n1 + np.arange(n1)[None, None, :, None]
+    hist = np.bincount((tile * nbins + blocks).reshape(-1), minlength=n0 * n1 * nbins)
+    hist = hist.reshape(n0 * n1, nbins)
+    if limit > 0:
+        clim = max(int(limit * tile_pixels), 1)
+        for row in hist:
+            _ahe_clip(row, clim)
+    maps = np.minimum(
+        np.floor(np.cumsum(hist, axis=1) * ((_AHE_LEVELS - 1) / tile_pixels)), _AHE_LEVELS - 1
+    )
+    maps = np.pad(maps.reshape(n0, n1, nbins), ((1, 1), (1, 1), (0, 0)), mode="edge")
+    pixel_bins = bins[k0 // 2 : k0 // 2 + img.shape[0], k1 // 2 : k1 // 2 + img.shape[1]]
+
+    def axis(n: int, k: int) -> tuple[NDArray, NDArray]:
+        q = np.arange(n) + k // 2
+        return q // k, (q % k) / k
+
+    b0, w0 = axis(img.shape[0], k0)
+    b1, w1 = axis(img.shape[1], k1)
+    res = np.zeros(img.shape, np.float32)
+    for c0, c1 in itertools.product([0, 1], repeat=2):
+        f0 = (w0 if c0 else 1 - w0)[:, None]
+        f1 = (w1 if c1 else 1 - w1)[None, :]
+        weight = 1.0 * f0 * f1
+        values = maps[(b0 + c0)[:, None], (b1 + c1)[None, :], pixel_bins]
+        res += (values * weight).astype(np.float32)
+    r = res.astype(np.uint16)
+    rmin, rmax = int(r.min()), int(r.max())
+    out = (r - rmin) / (rmax - rmin) if rmax > rmin else np.clip(r, 0, 1).astype(np.float64)
     return out.astype(_float_type(img.dtype))

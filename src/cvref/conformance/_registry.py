@@ -147,6 +147,9 @@ class Entry:
         For OpenCV: run the oracle with IPP on or off (None: the library default).
     bench : Bench, optional
         How to time it.
+    outputs : tuple of str
+        Keyword arguments that are output buffers the op writes into (``dst``,
+        ``hist``), left out of the "inputs are never modified" check.
     call : callable, optional
         ``call(fn, *args, **kwargs)`` turns a resolved side into a result when the
         op is not a plain call, e.g. ``lambda f, img, c, g: f(c, g).apply(img)`` for a
@@ -167,6 +170,7 @@ class Entry:
     ipp: bool | None = None
     bench: Bench | None = None
     call: Callable[..., Any] | None = None
+    outputs: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.oracle not in ORACLES:

@@ -135,7 +135,9 @@ def run_case(
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
         got = candidate(*args, **kwargs)
-    if not same_inputs((args, kwargs), (case.args, case.kwargs)):
+    inputs = {k: v for k, v in kwargs.items() if k not in entry.outputs}
+    originals = {k: v for k, v in case.kwargs.items() if k not in entry.outputs}
+    if not same_inputs((args, inputs), (case.args, originals)):
         return compare(0, 0), "the candidate modified its input"
     with _ipp(entry):
         want = _call(oracle, case)

@@ -66,20 +66,34 @@ def _cv2_clahe(image: np.ndarray, clip: float, grid: tuple[int, int]) -> np.ndar
 
 @st.composite
 def _calchist_cases(draw: st.DrawFn) -> Case:
-    img = draw(images(dtypes=INTEGER, channels=(1, 3)))
-    channels = 1 if img.ndim == 2 else img.shape[2]
-    top = float(np.iinfo(img.dtype).max) + 1
-    dims = draw(st.sampled_from([1, 2])) if channels > 1 else 1
-    chans = draw(st.lists(st.integers(0, channels - 1), min_size=dims, max_size=dims))
-    sizes = [draw(st.sampled_from([256, 16, 7, 1, 100])) for _ in range(dims)]
+    dtype = draw(st.sampled_from(["uint8", "uint16", "float32"]))
+    img = draw(images(dtypes=(dtype,), channels=(1, 3), overrange=True, nonfinite=True))
+    imgs = [img]
+    if draw(st.booleans()):
+        imgs.append(
+            draw(images(dtypes=(dtype,), channels=(1,)).map(lambda x: np.resize(x, img.shape[:2])))
+        )
+    n_planes = sum(1 if i.ndim == 2 else i.shape[2] for i in imgs)
+    top = 1.0 if dtype == "float32" else float(np.iinfo(dtype).max) + 1
+    dims = draw(st.sampled_from([1, 1, 2]))
+    chans = draw(st.lists(st.integers(0, n_planes - 1), min_size=dims, max_size=dims))
+    sizes = [draw(st.sampled_from([256, 16, 7, 1, 100, 3])) for _ in range(dims)]
     ranges: list[float] = []
     for _ in range(dims):
-        ranges += [0.0, top]
+        if draw(st.booleans()):
+            ranges += [0.0, top]
+        else:
+            lo = draw(st.floats(-0.2 * top, 0.7 * top))
+            ranges += [lo, lo + draw(st.floats(0.05 * top, 1.2 * top))]
     mask = None
     if draw(st.booleans()):
         seed = draw(st.integers(0, 2**32 - 1))
         mask = (np.random.default_rng(seed).random(img.shape[:2]) < 0.5).astype(np.uint8)
-    return Case(([img], chans, mask, sizes, ranges))
+    kwargs: dict[str, Any] = {}
+    if draw(st.booleans()):
+        shape = (sizes[0], 1) if dims == 1 and draw(st.booleans()) else tuple(sizes)
+        kwargs = {"hist": np.full(shape, 2.0, np.float32), "accumulate": draw(st.booleans())}
+    return Case((imgs, chans, mask, sizes, ranges), kwargs)
 
 
 register(
@@ -111,6 +125,7 @@ register(
         "cv2.calcHist",
         lambda: _calchist_cases(),
         compat="calcHist",
+        outputs=("hist",),
         bench=Bench(lambda i: Case(([i], [0], None, [256], [0, 256])), dtypes=U8, channels=(1,)),
     ),
     Entry(
@@ -241,5 +256,69 @@ register(
         compat="equalize_hist",
         examples=_edge_images("uint16")[1:],
         bench=Bench(one_image, channels=(1,)),
+    ),
+)
+
+
+@st.composite
+def _sk_clahe_cases(draw: st.DrawFn) -> Case:
+    img = draw(images(dtypes=ALL, channels=(1,), max_side=48))
+    kwargs: dict[str, Any] = {}
+    kind = draw(st.sampled_from(["default", "int", "tuple"]))
+    if kind == "int":
+        kwargs["kernel_size"] = draw(st.integers(1, 40))
+    elif kind == "tuple":
+        kwargs["kernel_size"] = (draw(st.integers(1, 30)), draw(st.integers(1, 30)))
+    kwargs["clip_limit"] = draw(st.sampled_from([0.01, 0.0, 0.03, 0.5, 1.0]) | st.floats(0, 0.2))
+    kwargs["nbins"] = draw(st.sampled_from([256, 128, 64, 7]))
+    return Case((img,), kwargs)
+
+
+register(
+    Entry(
+        "equalize_adapthist",
+        "skimage",
+        SK + "equalize_adapthist",
+        "skimage.exposure.equalize_adapthist",
+        lambda: _sk_clahe_cases(),
+        compat="equalize_adapthist",
+        examples=(
+            Case((make_image((64, 70), "uint8", "ramp", 1),), label="64x70 ramp, defaults"),
+            Case(
+                (np.full((13, 17), 0.37),),
+                {"kernel_size": 12, "clip_limit": 0.0},
+                label="constant float: 0/1 speckle",
+            ),
+        ),
+        bench=Bench(one_image, dtypes=U8, channels=(1,)),
+    ),
+)
+
+
+def _skimage_clahe_as_levels(image: np.ndarray) -> np.ndarray:
+    from skimage import exposure
+
+    return np.rint(exposure.equalize_adapthist(image) * 255)
+
+
+register(
+    Entry(
+        "clahe",
+        "skimage",
+        lambda i: core.clahe(i, clip_limit=2.56, tiles=(8, 8)),
+        _skimage_clahe_as_levels,
+        lambda: (
+            images(dtypes=U8, channels=(1,), max_side=48)
+            .filter(lambda i: min(i.shape) >= 16)
+            .map(lambda i: Case((i,)))
+        ),
+        tier=Divergent(max_abs=241, check_dtype=False),
+        reason="the same nominal settings (8x8 tiles; OpenCV clip 2.56 = scikit-image's default "
+        "0.01 x 256 bins) give different images: scikit-image stretches the input to 14 bits "
+        "with its own min and max, uses 253 of 256 bins, clips iteratively, truncates its maps "
+        "and blend, and stretches the result to [0, 1]. Typical mean difference 11 levels; "
+        "largest on flat images, where scikit-image's final stretch turns a constant result "
+        "white (the witness: a black 48x48 image, cvref 14, scikit-image 255)",
+        witness=Case((np.zeros((48, 48), np.uint8),), label="black 48x48"),
     ),
 )
