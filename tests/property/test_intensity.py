@@ -72,12 +72,18 @@ def test_gamma_then_inverse_gamma_round_trips_floats(img, g):
     np.testing.assert_allclose(back, img, rtol=tol, atol=tol)
 
 
-@given(images(dtypes=("float32",)), st.floats(0.1, 10.0))
-def test_float32_gamma_is_within_a_few_ulp_of_float64(img, g):
+@given(images(dtypes=("float32",), nonfinite=True), st.floats(0.1, 10.0))
+def test_float32_gamma_is_within_two_ulp(img, g):
+    img = np.abs(img)  # +inf and NaN stay; negative values are refused
     got = gamma_correct(img, g)
-    want = (img.astype(np.float64) ** g).astype(np.float32)
+    exact = img.astype(np.float64) ** g
+    want = exact.astype(np.float32)
     ulp = np.spacing(np.maximum(np.abs(want), np.float32(np.finfo(np.float32).tiny)))
-    assert np.all(np.abs(got.astype(np.float64) - want) <= 4 * ulp)
+    finite = np.isfinite(exact)
+    with np.errstate(invalid="ignore"):
+        err = np.abs(got.astype(np.float64) - exact)
+    assert np.all(err[finite] <= 2 * ulp[finite])
+    np.testing.assert_array_equal(got[~finite], want[~finite])
 
 
 @given(images(dtypes=INTEGER))

@@ -157,8 +157,8 @@ register(
         variant="skimage-float32",
         tier=Close(rtol=2e-6, atol=1.2e-7),
         reason="scikit-image evaluates float32 ** gamma in float32 with gamma rounded to float32 "
-        "(up to about 60 ulp off for small values and large gamma); cvref rounds the float64 "
-        "value once (<= 0.5 ulp). Measured: max |d| 6e-8 near 1, relative 1.3e-6 near 0",
+        "(up to about 30-60 ulp off for small values and large gamma); cvref corrects for that "
+        "rounding (within 2 ulp). Measured: max |d| 6e-8 near 1, relative 1.3e-6 near 0",
     ),
     Entry(
         "convert_dtype",
