@@ -598,20 +598,29 @@ def calcHist(
         x, single = planes[c]
         a = n / (float(hi32) - float(lo32))
         b = -a * float(lo32)
-        if x.dtype == np.uint16 and dims == 1 and m is None and single:
-            t = (x.astype(np.float32) * np.float32(a)) + np.float32(b)
+        f32_path = x.dtype == np.uint16 and dims == 1 and m is None and single
+        # Integer images: the bin of every level once, then a table look-up.
+        v = np.arange(1 << (8 * x.dtype.itemsize)).astype(x.dtype) if x.dtype.kind == "u" else x
+        if f32_path:
+            t = (v.astype(np.float32) * np.float32(a)) + np.float32(b)
         else:
-            t = x.astype(np.float64) * a + b
+            t = v.astype(np.float64) * a + b
         with np.errstate(invalid="ignore"):
             bins = np.where(np.isnan(t), n - 1, np.clip(np.floor(np.nan_to_num(t)), 0, n - 1))
-            inside = ~((x < lo32) | (x >= hi32))
+            inside = ~((v < lo32) | (v >= hi32))
         if x.dtype == np.float32 and dims == 1 and m is None and single:
             ipp = float(lo32) == np.floor(lo32) and lo32 >= 0 and float(hi32) - float(lo32) == n
             if ipp:
                 inside &= ~np.isnan(x)
+        if x.dtype.kind == "u":
+            every = bool(inside.all())
+            bins = apply_lut(x, bins.astype(np.uint16 if n <= 65536 else np.float64))
+            inside = np.True_ if every else apply_lut(x, inside.astype(np.uint8)).astype(bool)
         keep &= inside
-        index = index * n + bins.astype(np.intp)
-    counts = np.bincount(index[keep], minlength=int(np.prod(sizes))).astype(np.float32)
+        index = bins if dims == 1 else index * n + bins.astype(np.intp)
+    picked = index.reshape(-1) if keep.all() else index[keep]
+    counts = np.bincount(picked.astype(np.intp, copy=False), minlength=int(np.prod(sizes)))
+    counts = counts.astype(np.float32)
     out = counts.reshape(sizes)
     shapes = [tuple(sizes)] + ([(sizes[0], 1)] if dims == 1 else [])
     if isinstance(hist, np.ndarray) and hist.dtype == np.float32 and hist.shape in shapes:
@@ -641,7 +650,7 @@ class CLAHE:
 
     def setClipLimit(self, clipLimit: float) -> None:
         """Set the clip limit; <= 0 disables clipping."""
-        self._clip = check_real(clipLimit, "clipLimit")
+        self._clip = check_real(clipLimit, "clipLimit", finite=False)
 
     def getTilesGridSize(self) -> tuple[int, int]:
         """The grid as (cols, rows), OpenCV's order."""

@@ -62,16 +62,20 @@ def clip_histograms(counts: NDArray[np.int64], clip_limit: float, area: int) -> 
     ``s = max(L // r, 1)``. Bins may end above the clip height. ``clip_limit <= 0``
     disables clipping.
     """
-    if clip_limit <= 0:
+    if not clip_limit > 0:  # 0, negative and NaN: no clipping, as OpenCV
         return counts
     levels = counts.shape[1]
-    clip = max(int(clip_limit * area / levels), 1)
-    excess = np.maximum(counts - clip, 0).sum(axis=1)
-    out = np.minimum(counts, clip) + (excess // levels)[:, None]
-    residual = excess % levels
-    step = np.maximum(levels // np.maximum(residual, 1), 1)
-    k = np.arange(levels)[None, :]
-    out += ((k % step[:, None] == 0) & (k // step[:, None] < residual[:, None])).astype(np.int64)
+    ratio = clip_limit * area / levels
+    clip = max(int(ratio), 1) if ratio < 2**31 else 1  # OpenCV's int cast overflows to 1
+    out = np.empty_like(counts)
+    for t, row in enumerate(counts):  # one tile at a time: rows of 65536 stay in cache
+        excess = int(np.maximum(row - clip, 0).sum())
+        out_row = out[t]
+        np.minimum(row, clip, out=out_row)
+        out_row += excess // levels
+        residual = excess % levels
+        if residual:
+            out_row[:: max(levels // residual, 1)][:residual] += 1
     return out
 
 

@@ -320,5 +320,6 @@ register(
         "largest on flat images, where scikit-image's final stretch turns a constant result "
         "white (the witness: a black 48x48 image, cvref 14, scikit-image 255)",
         witness=Case((np.zeros((48, 48), np.uint8),), label="black 48x48"),
+        bench=Bench(one_image, dtypes=U8, channels=(1,)),
     ),
 )
