@@ -138,3 +138,12 @@ def test_bad_input(call, error, fragment):
     with pytest.raises(error) as info:
         call()
     assert fragment in str(info.value)
+
+
+@given(images(dtypes=("float32", "float64"), channels=(1,)), st.sampled_from(METHODS))
+def test_float_equalisation_is_monotone_and_keeps_the_dtype(img, method):
+    out = equalize_hist(img, method=method)
+    assert out.dtype == img.dtype
+    assert np.all((out >= 0) & (out <= 1))
+    order = np.argsort(img.reshape(-1), kind="stable")
+    assert np.all(np.diff(out.reshape(-1)[order].astype(np.float64)) >= 0)
