@@ -190,6 +190,7 @@ def _plot(rows: list[BenchRow], path: Path) -> Path | None:
             raise ImportError("matplotlib")
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
     except ImportError:
         print("matplotlib is not installed: no plot (pip install 'cvref[bench]')")
         return None
@@ -211,6 +212,7 @@ def _plot(rows: list[BenchRow], path: Path) -> Path | None:
             pts.sort()
             style = "-" if label.startswith("cvref") else "--"
             ax.loglog([p for p, _ in pts], [t for _, t in pts], style, marker="o", label=label)
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_title(name)
         ax.set_xlabel("pixels")
         ax.set_ylabel("ms per call")
