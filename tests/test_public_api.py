@@ -8,6 +8,7 @@ import pytest
 
 MODULES = [
     "cvref",
+    "cvref.color",
     "cvref.intensity",
     "cvref.quality",
     "cvref.compat.opencv",
@@ -29,7 +30,7 @@ def test_all_is_explicit_and_documented(name):
             assert obj.__doc__, f"{name}.{attr} has no docstring"
 
 
-@pytest.mark.parametrize("name", ["cvref.intensity", "cvref.quality"])
+@pytest.mark.parametrize("name", ["cvref.color", "cvref.intensity", "cvref.quality"])
 def test_public_functions_document_parameters_returns_and_examples(name):
     module = importlib.import_module(name)
     for attr in module.__all__:

@@ -7,6 +7,8 @@ Subpackages
 -----------
 intensity
     Point operations: negative, tint, brightness, contrast, gamma, LUT, quantisation.
+color
+    Colour models: gray, Y'CbCr, CMY(K), sRGB transfer functions (more to come).
 quality
     MSE, RMSE, PSNR.
 compat
@@ -17,9 +19,9 @@ conformance
 ``import cvref`` needs NumPy only; no oracle is imported.
 """
 
-from cvref import intensity, quality
+from cvref import color, intensity, quality
 from cvref._core.errors import DegenerateInputError, ShapeError
 
-__all__ = ["DegenerateInputError", "ShapeError", "__version__", "intensity", "quality"]
+__all__ = ["DegenerateInputError", "ShapeError", "__version__", "color", "intensity", "quality"]
 
 __version__ = "0.1.0"

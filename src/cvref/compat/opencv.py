@@ -42,6 +42,8 @@ from cvref._core.dtypes import SUPPORTED_DTYPES
 from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32, fma64
 from cvref._core.validate import check_array, check_image, check_real
+from cvref.compat._opencv_color import *  # noqa: F403 (cvtColor and the COLOR_* codes)
+from cvref.compat._opencv_color import __all__ as _color_all
 from cvref.intensity import apply_lut
 from cvref.intensity._clahe import _tiles, clip_histograms, interpolate_tiles, tile_histograms
 from cvref.intensity._histogram import count_levels
@@ -68,6 +70,7 @@ __all__ = [
     "multiply",
     "normalize",
     "subtract",
+    *_color_all,
 ]
 
 # OpenCV's constants, same values.

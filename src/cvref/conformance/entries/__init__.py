@@ -1,5 +1,5 @@
 """Registry entries, one module per topic. Importing this package registers them all."""
 
-from cvref.conformance.entries import histogram, intensity, quality
+from cvref.conformance.entries import color, histogram, intensity, quality
 
-__all__ = ["histogram", "intensity", "quality"]
+__all__ = ["color", "histogram", "intensity", "quality"]

@@ -1,0 +1,42 @@
+"""Shared helpers of the colour conversions: channel checks and float evaluation."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from cvref._core.dtypes import SUPPORTED_DTYPES, dtype_max, is_integer, saturate
+from cvref._core.errors import ShapeError
+from cvref._core.validate import check_array, check_choice
+
+ORDERS = ("rgb", "bgr")
+
+
+def colour_image(
+    image: ArrayLike, name: str = "image", channels: tuple[int, ...] = (3, 4)
+) -> NDArray:
+    """An (..., C) array of a supported dtype with C in `channels`."""
+    arr = check_array(image, name, dtypes=SUPPORTED_DTYPES)
+    if arr.ndim < 1 or arr.shape[-1] not in channels:
+        want = " or ".join(str(c) for c in channels)
+        raise ShapeError(
+            f"{name} must have {want} channels on its last axis, got shape {arr.shape}"
+        )
+    return arr
+
+
+def rgb_planes(img: NDArray, order: str) -> tuple[NDArray, NDArray, NDArray]:
+    """(R, G, B) as float64 views/copies, whatever the memory order."""
+    check_choice(order, "channel_order", ORDERS)
+    first, second, third = (img[..., i].astype(np.float64) for i in range(3))
+    return (first, second, third) if order == "rgb" else (third, second, first)
+
+
+def unit_scale(dtype: np.dtype) -> float:
+    """The white level used to bring `dtype` to [0, 1]."""
+    return float(dtype_max(dtype))
+
+
+def to_dtype(values: NDArray, dtype: np.dtype) -> NDArray:
+    """Round half to even and saturate for integers; cast for floats."""
+    return saturate(values, dtype) if is_integer(dtype) else values.astype(dtype)

@@ -1,0 +1,118 @@
+"""RGB <-> gray."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from cvref._core.dtypes import SUPPORTED_DTYPES, dtype_max
+from cvref._core.errors import ShapeError
+from cvref._core.validate import check_array, check_choice
+from cvref.color._common import colour_image, rgb_planes, to_dtype, unit_scale
+from cvref.color._transfer import linear_to_srgb, srgb_to_linear
+
+__all__ = ["GRAY_WEIGHTS", "gray_to_rgb", "rgb_to_gray"]
+
+#: Luma weights (R, G, B) by name.
+GRAY_WEIGHTS: dict[str, tuple[float, float, float]] = {
+    "bt601": (0.299, 0.587, 0.114),
+    "bt709": (0.2126, 0.7152, 0.0722),
+}
+
+
+def rgb_to_gray(
+    image: ArrayLike,
+    *,
+    weights: str | tuple[float, float, float] = "bt601",
+    transfer: str | None = None,
+    channel_order: str = "rgb",
+) -> NDArray:
+    """Weighted sum of the colour channels: ``Y = wR R + wG G + wB B``.
+
+    Parameters
+    ----------
+    image : (..., 3) or (..., 4) ndarray of uint8, uint16, float32 or float64
+        Colour image; a fourth (alpha) channel is ignored.
+    weights : {"bt601", "bt709"} or (wR, wG, wB), optional
+        BT.601 (0.299, 0.587, 0.114), the weights of OpenCV, MATLAB and JPEG; or
+        BT.709 (0.2126, 0.7152, 0.0722), the luminance of sRGB primaries.
+    transfer : {None, "srgb"}, optional
+        None weights the values as given (gamma-encoded: *luma*, what OpenCV and
+        MATLAB compute); "srgb" decodes to linear light first and encodes the
+        result again (relative *luminance* shown as an sRGB gray).
+    channel_order : {"rgb", "bgr"}, optional
+        Memory order of the colour channels.
+
+    Returns
+    -------
+    (...) ndarray, dtype of `image`
+        Integers rounded half to even.
+
+    Notes
+    -----
+    ==========  =============================================
+    domain      [0, max]
+    range       [0, max] when the weights sum to 1
+    ==========  =============================================
+
+    The sum is taken in float64 and rounded once; for weights summing to 1 it is
+    evaluated as ``G + wR (R - G) + wB (B - G)``, so gray pixels stay exactly gray.
+    OpenCV's ``cvtColor`` uses 15-bit fixed-point weights (9798, 19235, 3735)/2^15
+    and rounds half up (`cvref.compat.opencv.cvtColor`), so 8-bit results can differ by one level
+    (conformance entry ``rgb_to_gray/opencv``). scikit-image's ``rgb2gray`` uses
+    (0.2125, 0.7154, 0.0721) on the encoded values and returns float.
+
+    Examples
+    --------
+    >>> rgb_to_gray(np.array([[[255, 0, 0], [0, 255, 0]]], np.uint8))
+    array([[ 76, 150]], dtype=uint8)
+    """
+    img = colour_image(image)
+    w = (
+        GRAY_WEIGHTS[check_choice(weights, "weights", GRAY_WEIGHTS)]
+        if isinstance(weights, str)
+        else weights
+    )
+    if len(w) != 3 or not all(np.isfinite(w)):
+        raise ValueError(
+            f"weights must be 'bt601', 'bt709' or three finite numbers, got {weights!r}"
+        )
+    if transfer is not None:
+        check_choice(transfer, "transfer", ("srgb",))
+        scale = unit_scale(img.dtype)
+        r, g, b = (p / scale for p in rgb_planes(img, channel_order))
+        lin = w[0] * srgb_to_linear(r) + w[1] * srgb_to_linear(g) + w[2] * srgb_to_linear(b)
+        return to_dtype(linear_to_srgb(lin) * scale, img.dtype)
+    r, g, b = rgb_planes(img, channel_order)
+    if abs(sum(w) - 1.0) < 1e-12:
+        # G + wR (R - G) + wB (B - G): the same sum, but a gray pixel maps exactly to itself
+        return to_dtype(g + w[0] * (r - g) + w[2] * (b - g), img.dtype)
+    return to_dtype(w[0] * r + w[1] * g + w[2] * b, img.dtype)
+
+
+def gray_to_rgb(image: ArrayLike, *, alpha: bool = False) -> NDArray:
+    """Replicate a gray image into three channels (and an opaque alpha if asked).
+
+    Parameters
+    ----------
+    image : (H, W) ndarray of uint8, uint16, float32 or float64
+        Gray image.
+    alpha : bool, optional
+        Add a fourth channel at the dtype's white (255, 65535 or 1.0).
+
+    Returns
+    -------
+    (H, W, 3) or (H, W, 4) ndarray, dtype of `image`
+
+    Examples
+    --------
+    >>> gray_to_rgb(np.array([[7]], np.uint8), alpha=True)
+    array([[[  7,   7,   7, 255]]], dtype=uint8)
+    """
+    img = check_array(image, "image", dtypes=SUPPORTED_DTYPES, ndim=2)
+    if img.size == 0:
+        raise ShapeError(f"image must not be empty, got shape {img.shape}")
+    out = np.repeat(img[..., None], 4 if alpha else 3, axis=-1)
+    if alpha:
+        out[..., 3] = dtype_max(img.dtype)
+    return out

@@ -1,0 +1,129 @@
+"""Colour conversions against OpenCV and scikit-image (gray, YCrCb/YUV, channel orders)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from hypothesis import strategies as st
+
+from cvref import color as core
+from cvref.conformance._registry import Bench, Case, Entry, register
+from cvref.conformance._tiers import Close, Lsb
+from cvref.conformance.strategies import images
+
+CV = "cvref.compat.opencv."
+
+# code -> (source channels, source dtypes)
+_CODES: dict[int, tuple[int, tuple[str, ...]]] = {
+    0: (3, ("uint8", "uint16", "float32")),  # BGR2BGRA
+    1: (4, ("uint8", "uint16", "float32")),  # BGRA2BGR
+    2: (3, ("uint8", "uint16", "float32")),  # BGR2RGBA
+    3: (4, ("uint8", "uint16", "float32")),  # BGRA2RGB
+    4: (3, ("uint8", "uint16", "float32")),  # BGR2RGB
+    5: (4, ("uint8", "uint16", "float32")),  # BGRA2RGBA
+    6: (3, ("uint8", "uint16")),  # BGR2GRAY
+    7: (3, ("uint8", "uint16")),  # RGB2GRAY
+    10: (4, ("uint8", "uint16")),  # BGRA2GRAY
+    11: (4, ("uint8", "uint16")),  # RGBA2GRAY
+    8: (1, ("uint8", "uint16", "float32")),  # GRAY2BGR
+    9: (1, ("uint8", "uint16", "float32")),  # GRAY2BGRA
+    36: (3, ("uint8",)),  # BGR2YCrCb
+    37: (3, ("uint8",)),  # RGB2YCrCb
+    38: (3, ("uint8",)),  # YCrCb2BGR
+    39: (3, ("uint8",)),  # YCrCb2RGB
+    82: (3, ("uint8",)),  # BGR2YUV
+    83: (3, ("uint8",)),  # RGB2YUV
+    84: (3, ("uint8",)),  # YUV2BGR
+    85: (3, ("uint8",)),  # YUV2RGB
+}
+
+
+@st.composite
+def _cvtcolor_cases(draw: st.DrawFn) -> Case:
+    code = draw(st.sampled_from(sorted(_CODES)))
+    channels, dtypes = _CODES[code]
+    img = draw(images(dtypes=dtypes, channels=(channels,)))
+    return Case((img, code))
+
+
+def _rgb(dtypes: tuple[str, ...]) -> Any:
+    return lambda: images(dtypes=dtypes, channels=(3,)).map(lambda i: Case((i,)))
+
+
+def _cv2_ycbcr(image: np.ndarray) -> np.ndarray:
+    import cv2
+
+    return cv2.cvtColor(image, cv2.COLOR_RGB2YCrCb)[..., [0, 2, 1]]
+
+
+def _sk_gray(image: np.ndarray) -> np.ndarray:
+    from skimage import color
+
+    return color.rgb2gray(image)
+
+
+register(
+    Entry(
+        "cvtColor",
+        "opencv",
+        CV + "cvtColor",
+        "cv2.cvtColor",
+        lambda: _cvtcolor_cases(),
+        compat="cvtColor",
+        bench=Bench(lambda i: Case((i, 6)), dtypes=("uint8",), channels=(3,)),
+    ),
+    Entry(
+        "rgb_to_gray",
+        "opencv",
+        core.rgb_to_gray,
+        lambda i: _cv2().cvtColor(i, _cv2().COLOR_RGB2GRAY),
+        _rgb(("uint8",)),
+        tier=Lsb(1, 0.005),
+        reason="OpenCV weights with 15-bit fixed point (9798, 19235, 3735) / 2^15 and rounds half "
+        "up; cvref uses the exact BT.601 weights in float64 and rounds half to even. Measured on "
+        "all 2^24 8-bit colours: 0.137% differ, by one level",
+        bench=Bench(lambda i: Case((i,)), dtypes=("uint8",), channels=(3,)),
+    ),
+    Entry(
+        "rgb_to_gray",
+        "opencv",
+        core.rgb_to_gray,
+        lambda i: _cv2().cvtColor(i, _cv2().COLOR_RGB2GRAY),
+        _rgb(("uint16",)),
+        variant="opencv-uint16",
+        tier=Lsb(2, 0.4),
+        reason="OpenCV applies its 15-bit weights to 16-bit values too: the weights' rounding "
+        "(up to 1.5e-5 each) times 65535 moves results by up to 2 levels. Measured on 10^6 random "
+        "colours: 33% differ, max 2",
+    ),
+    Entry(
+        "rgb_to_ycbcr",
+        "opencv",
+        core.rgb_to_ycbcr,
+        _cv2_ycbcr,
+        _rgb(("uint8",)),
+        tier=Lsb(1, 0.2),
+        reason="OpenCV's YCrCb uses chroma scales truncated to 0.713 and 0.564 (exact BT.601: "
+        "0.71327, 0.56433), 14-bit fixed point and a rounded Y' inside the differences; cvref "
+        "uses the exact coefficients in float64. Measured on all 2^24 colours: Y 0.19%, Cb 14%, "
+        "Cr 18% of values differ, never by more than one level",
+    ),
+    Entry(
+        "rgb_to_gray",
+        "skimage",
+        lambda i: core.rgb_to_gray(i, weights=(0.2125, 0.7154, 0.0721)),
+        _sk_gray,
+        _rgb(("float64",)),
+        tier=Close(rtol=0, atol=4.5e-16),
+        reason="scikit-image's rgb2gray is a matrix product (0.2125, 0.7154, 0.0721) on the "
+        "encoded values; cvref sums the three products in another order: last-bit differences "
+        "(measured 2.2e-16)",
+    ),
+)
+
+
+def _cv2() -> Any:
+    import cv2
+
+    return cv2

@@ -1,0 +1,47 @@
+"""cvtColor's 8-bit gray, YCrCb and YUV codes against OpenCV on all 2^24 colours."""
+
+from __future__ import annotations
+
+import cv2  # an oracle: part of the test extra, never skipped
+import numpy as np
+import pytest
+
+from cvref.compat import opencv as cvc
+
+
+@pytest.fixture(scope="module")
+def every_colour():
+    v = np.arange(2**24, dtype=np.uint32)
+    rgb = np.stack([(v >> 16) & 255, (v >> 8) & 255, v & 255], axis=-1).astype(np.uint8)
+    return rgb.reshape(4096, 4096, 3)
+
+
+@pytest.mark.parametrize(
+    "code",
+    [6, 7, 36, 37, 38, 39, 82, 83, 84, 85],
+    ids=[
+        "BGR2GRAY",
+        "RGB2GRAY",
+        "BGR2YCrCb",
+        "RGB2YCrCb",
+        "YCrCb2BGR",
+        "YCrCb2RGB",
+        "BGR2YUV",
+        "RGB2YUV",
+        "YUV2BGR",
+        "YUV2RGB",
+    ],
+)
+def test_exact_on_every_colour(every_colour, code):
+    got = cvc.cvtColor(every_colour, code)
+    want = cv2.cvtColor(every_colour, code)
+    assert got.dtype == want.dtype
+    assert got.shape == want.shape
+    assert np.array_equal(got, want), f"{int(np.count_nonzero(got != want))} values differ"
+
+
+def test_round_trip_through_opencv_ycrcb_loses_at_most_one_level(every_colour):
+    back = cvc.cvtColor(cvc.cvtColor(every_colour, cvc.COLOR_RGB2YCrCb), cvc.COLOR_YCrCb2RGB)
+    err = np.abs(back.astype(np.int16) - every_colour)
+    # Measured: 1 level at most, the bound OpenCV's own tests use for 8-bit YCrCb is 2.
+    assert err.max() <= 1
