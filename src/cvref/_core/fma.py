@@ -65,15 +65,15 @@ def fma64(a: ArrayLike, b: ArrayLike, c: ArrayLike) -> NDArray[np.float64]:
     """
     a, b, c = (np.asarray(v, dtype=np.float64) for v in (a, b, c))
     a, b, c = np.broadcast_arrays(a, b, c)
-    uh = a * b
-    ah, al = _split(a)
-    bh, bl = _split(b)
-    ul = ((ah * bh - uh) + ah * bl + al * bh) + al * bl
-    th, tl = _two_sum(c, uh)
-    v = _add_round_to_odd(tl, ul)
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore", over="ignore"):  # non-finite lanes: the plain result
+        uh = a * b
+        ah, al = _split(a)
+        bh, bl = _split(b)
+        ul = ((ah * bh - uh) + ah * bl + al * bh) + al * bl
+        th, tl = _two_sum(c, uh)
+        v = _add_round_to_odd(tl, ul)
         out = th + v
-    plain = uh + c
+        plain = uh + c
     return np.where(np.isfinite(plain) & np.isfinite(out), out, plain)
 
 
@@ -87,4 +87,5 @@ def fma32(a: ArrayLike, b: ArrayLike, c: ArrayLike) -> NDArray[np.float32]:
     True
     """
     a, b, c = (np.asarray(v, dtype=np.float32).astype(np.float64) for v in (a, b, c))
-    return _add_round_to_odd(*np.broadcast_arrays(a * b, c)).astype(np.float32)
+    with np.errstate(invalid="ignore", over="ignore"):  # inf - inf in the error terms
+        return _add_round_to_odd(*np.broadcast_arrays(a * b, c)).astype(np.float32)

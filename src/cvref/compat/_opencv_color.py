@@ -1,10 +1,29 @@
 """``cv2.cvtColor`` for the channel-order, gray, YCrCb and YUV codes.
 
-Integer paths are OpenCV's fixed point: gray ``(R 9798 + G 19235 + B 3735 + 2**14) >> 15``
-(weights 0.299, 0.587, 0.114 in 15 bits); YCrCb and YUV 14-bit weights with the
-rounded chroma scales 0.713 / 0.564 (YCrCb) and 0.877 / 0.492 (YUV) and a rounded
-Y' before the differences; rounding is half up (``(x + 2**(n-1)) >> n``) and
-saturating. The codes' values are OpenCV's own.
+Integer paths (8U and 16U) are OpenCV's fixed point: gray
+``(R 9798 + G 19235 + B 3735 + 2**14) >> 15`` (weights 0.299, 0.587, 0.114 in 15
+bits); YCrCb and YUV 14-bit weights with the rounded chroma scales 0.713 / 0.564
+(YCrCb) and 0.877 / 0.492 (YUV), a rounded Y' before the differences, and a chroma
+offset of 128 (8U) or 32768 (16U); rounding is half up (``(x + 2**(n-1)) >> n``) and
+saturating. None of them depends on the row width.
+
+float32 paths are float32 fused multiply-adds, with x0, x1, x2 the channels in
+memory order and k0, k1, k2 the weights 0.299f, 0.587f, 0.114f in that order:
+
+- gray, IPP on (OpenCV's default): ``fma(x2, k2, fma(x0, k0, x1 k1))``, except that
+  for 3-channel rows whose width W has ``W % 8 >= 4`` the columns ``8 (W // 8)`` and
+  ``8 (W // 8) + 2`` take ``fma(x2, k2, fma(x1, k1, x0 k0))``; IPP off: the first
+  form for W < 16, the second for W >= 16 (``ipp=False``);
+- YCrCb / YUV forward: Y is ``fma(x0, k0, fma(x1, k1, x2 k2))`` for W >= 16 and the
+  first gray form below; chroma ``fma(R - Y, 0.713f, 0.5f)``, ``fma(B - Y, 0.564f,
+  0.5f)`` (YUV: 0.877f, 0.492f); no clipping;
+- inverses: ``B = fma(Cb - 0.5, 1.773f, Y)``, ``R = fma(Cr - 0.5, 1.403f, Y)``,
+  ``G = fma(Cr - 0.5, -0.714f, fma(Cb - 0.5, -0.344f, Y))`` (YUV: 2.032f, 1.140f,
+  -0.581f, -0.395f).
+
+Measured on OpenCV 5.1 (AVX-512): every 8-bit colour, and random 16-bit and float
+images of widths 1 to 1001 (contiguous and row-ROI views). The codes' values are
+OpenCV's own.
 """
 
 from __future__ import annotations
@@ -14,6 +33,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.dtypes import SUPPORTED_DTYPES, dtype_max
 from cvref._core.errors import ShapeError
+from cvref._core.fma import fma32
 from cvref._core.validate import check_array
 
 __all__ = [
@@ -96,7 +116,68 @@ def _channels(img: NDArray, want: int, code: int) -> None:
         raise ShapeError(f"cvtColor code {code} needs a {want}-channel src, got shape {img.shape}")
 
 
-def cvtColor(src: ArrayLike, code: int, dst: NDArray | None = None, dstCn: int = 0) -> NDArray:
+def _fma_a(x0: NDArray, x1: NDArray, x2: NDArray, k: tuple[np.float32, ...]) -> NDArray:
+    return fma32(x2, k[2], fma32(x0, k[0], x1 * k[1]))
+
+
+def _fma_b(x0: NDArray, x1: NDArray, x2: NDArray, k: tuple[np.float32, ...]) -> NDArray:
+    return fma32(x2, k[2], fma32(x1, k[1], x0 * k[0]))
+
+
+def _weights32(bgr: bool) -> tuple[np.float32, np.float32, np.float32]:
+    k = (np.float32(0.299), np.float32(0.587), np.float32(0.114))
+    return (k[2], k[1], k[0]) if bgr else k
+
+
+def _gray32(img: NDArray, bgr: bool, ipp: bool) -> NDArray:
+    x0, x1, x2 = (img[..., i] for i in range(3))
+    k = _weights32(bgr)
+    width = img.shape[1]
+    if not ipp:
+        return (_fma_a if width < 16 else _fma_b)(x0, x1, x2, k)
+    out = _fma_a(x0, x1, x2, k)
+    if img.shape[2] == 3 and width % 8 >= 4:
+        cols = [8 * (width // 8), 8 * (width // 8) + 2]
+        out[:, cols] = _fma_b(x0[:, cols], x1[:, cols], x2[:, cols], k)
+    return out
+
+
+def _forward32(img: NDArray, kind: str, bgr: bool) -> NDArray:
+    x0, x1, x2 = (img[..., i] for i in range(3))
+    k = _weights32(bgr)
+    y = fma32(x0, k[0], fma32(x1, k[1], x2 * k[2])) if img.shape[1] >= 16 else _fma_a(x0, x1, x2, k)
+    r, b = (x2, x0) if bgr else (x0, x2)
+    half = np.float32(0.5)
+    kr, kb = (0.713, 0.564) if kind == "ycrcb" else (0.877, 0.492)
+    dr = fma32(r - y, np.float32(kr), half)
+    db = fma32(b - y, np.float32(kb), half)
+    return np.stack((y, dr, db) if kind == "ycrcb" else (y, db, dr), axis=-1)
+
+
+def _inverse32(img: NDArray, kind: str, bgr: bool) -> NDArray:
+    half = np.float32(0.5)
+    y = img[..., 0]
+    if kind == "ycrcb":
+        dr, db = img[..., 1] - half, img[..., 2] - half
+        to_r, g_from_r, g_from_b, to_b = 1.403, -0.714, -0.344, 1.773
+    else:
+        db, dr = img[..., 1] - half, img[..., 2] - half
+        to_r, g_from_r, g_from_b, to_b = 1.140, -0.581, -0.395, 2.032
+    f = np.float32
+    b = fma32(db, f(to_b), y)
+    r = fma32(dr, f(to_r), y)
+    g = fma32(dr, f(g_from_r), fma32(db, f(g_from_b), y))
+    return np.stack((b, g, r) if bgr else (r, g, b), axis=-1)
+
+
+def cvtColor(
+    src: ArrayLike,
+    code: int,
+    dst: NDArray | None = None,
+    dstCn: int = 0,
+    *,
+    ipp: bool = True,
+) -> NDArray:
     """``cv2.cvtColor`` for channel swaps, gray, YCrCb and YUV (8-bit so far).
 
     Parameters
@@ -109,6 +190,9 @@ def cvtColor(src: ArrayLike, code: int, dst: NDArray | None = None, dstCn: int =
         Filled when it has the output's shape and dtype.
     dstCn : int, optional
         Accepted for compatibility; the channel count follows from `code`.
+    ipp : bool, optional
+        Emulate OpenCV with Intel IPP enabled (its default, ``cv2.ipp.useIPP()``) or
+        disabled; it matters only for float32 gray. Not an OpenCV argument.
 
     Returns
     -------
@@ -117,8 +201,10 @@ def cvtColor(src: ArrayLike, code: int, dst: NDArray | None = None, dstCn: int =
 
     Raises
     ------
+    TypeError
+        For float64 with gray, YCrCb or YUV codes (OpenCV takes 8U, 16U, 32F).
     NotImplementedError
-        For codes or depths not emulated yet (16-bit and float YCrCb/YUV, float gray).
+        For codes not emulated yet.
     """
     img = check_array(src, "src", dtypes=SUPPORTED_DTYPES, ndim=(2, 3))
     if img.size == 0:
@@ -140,16 +226,23 @@ def cvtColor(src: ArrayLike, code: int, dst: NDArray | None = None, dstCn: int =
         if code == COLOR_GRAY2BGRA:
             out[..., 3] = dtype_max(img.dtype)
         return _into(dst, out)
-    if img.dtype.kind == "f" and (code in _TO_GRAY or code in _FORWARD or code in _INVERSE):
-        raise NotImplementedError(f"cvtColor code {code} on {img.dtype} is not emulated yet")
+    if img.dtype == np.float64 and (code in _TO_GRAY or code in _FORWARD or code in _INVERSE):
+        raise TypeError(f"cvtColor code {code} takes uint8, uint16 or float32, got float64")
+    if img.dtype == np.float32 and (code in _TO_GRAY or code in _FORWARD or code in _INVERSE):
+        _channels(img, _TO_GRAY[code][0] if code in _TO_GRAY else 3, code)
+        with np.errstate(invalid="ignore", over="ignore"):  # inf and NaN pass through
+            if code in _TO_GRAY:
+                return _into(dst, _gray32(img, _TO_GRAY[code][1], ipp))
+            if code in _FORWARD:
+                return _into(dst, _forward32(img, *_FORWARD[code]))
+            return _into(dst, _inverse32(img, *_INVERSE[code]))
     if code in _TO_GRAY:
         n, bgr = _TO_GRAY[code]
         _channels(img, n, code)
         c = img.astype(np.int64)
         r, g, b = (c[..., 2], c[..., 1], c[..., 0]) if bgr else (c[..., 0], c[..., 1], c[..., 2])
         return _into(dst, _sat(_descale(r * 9798 + g * 19235 + b * 3735, 15), img.dtype))
-    if img.dtype != np.uint8 and (code in _FORWARD or code in _INVERSE):
-        raise NotImplementedError(f"cvtColor code {code} on {img.dtype} is not emulated yet")
+    half_range = 128 if img.dtype == np.uint8 else 32768
     if code in _FORWARD:
         kind, bgr = _FORWARD[code]
         _channels(img, 3, code)
@@ -157,7 +250,7 @@ def cvtColor(src: ArrayLike, code: int, dst: NDArray | None = None, dstCn: int =
         r, g, b = (c[..., 2], c[..., 1], c[..., 0]) if bgr else (c[..., 0], c[..., 1], c[..., 2])
         y = _descale(r * 4899 + g * 9617 + b * 1868, 14)
         kr, kb = _CHROMA[kind]
-        delta = 128 << 14
+        delta = half_range << 14
         dr = _descale((r - y) * kr + delta, 14)
         db = _descale((b - y) * kb + delta, 14)
         planes = (y, dr, db) if kind == "ycrcb" else (y, db, dr)
@@ -167,11 +260,8 @@ def cvtColor(src: ArrayLike, code: int, dst: NDArray | None = None, dstCn: int =
         _channels(img, 3, code)
         c = img.astype(np.int64)
         y = c[..., 0]
-        dr, db = (
-            (c[..., 1] - 128, c[..., 2] - 128)
-            if kind == "ycrcb"
-            else (c[..., 2] - 128, c[..., 1] - 128)
-        )
+        dr, db = (c[..., 1], c[..., 2]) if kind == "ycrcb" else (c[..., 2], c[..., 1])
+        dr, db = dr - half_range, db - half_range
         to_r, g_from_b, g_from_r, to_b = _INVERSE_WEIGHTS[kind]
         r = y + _descale(dr * to_r, 14)
         g = y + _descale(db * g_from_b + dr * g_from_r, 14)

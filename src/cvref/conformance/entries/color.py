@@ -22,20 +22,20 @@ _CODES: dict[int, tuple[int, tuple[str, ...]]] = {
     3: (4, ("uint8", "uint16", "float32")),  # BGRA2RGB
     4: (3, ("uint8", "uint16", "float32")),  # BGR2RGB
     5: (4, ("uint8", "uint16", "float32")),  # BGRA2RGBA
-    6: (3, ("uint8", "uint16")),  # BGR2GRAY
-    7: (3, ("uint8", "uint16")),  # RGB2GRAY
-    10: (4, ("uint8", "uint16")),  # BGRA2GRAY
-    11: (4, ("uint8", "uint16")),  # RGBA2GRAY
+    6: (3, ("uint8", "uint16", "float32")),  # BGR2GRAY
+    7: (3, ("uint8", "uint16", "float32")),  # RGB2GRAY
+    10: (4, ("uint8", "uint16", "float32")),  # BGRA2GRAY
+    11: (4, ("uint8", "uint16", "float32")),  # RGBA2GRAY
     8: (1, ("uint8", "uint16", "float32")),  # GRAY2BGR
     9: (1, ("uint8", "uint16", "float32")),  # GRAY2BGRA
-    36: (3, ("uint8",)),  # BGR2YCrCb
-    37: (3, ("uint8",)),  # RGB2YCrCb
-    38: (3, ("uint8",)),  # YCrCb2BGR
-    39: (3, ("uint8",)),  # YCrCb2RGB
-    82: (3, ("uint8",)),  # BGR2YUV
-    83: (3, ("uint8",)),  # RGB2YUV
-    84: (3, ("uint8",)),  # YUV2BGR
-    85: (3, ("uint8",)),  # YUV2RGB
+    36: (3, ("uint8", "uint16", "float32")),  # BGR2YCrCb
+    37: (3, ("uint8", "uint16", "float32")),  # RGB2YCrCb
+    38: (3, ("uint8", "uint16", "float32")),  # YCrCb2BGR
+    39: (3, ("uint8", "uint16", "float32")),  # YCrCb2RGB
+    82: (3, ("uint8", "uint16", "float32")),  # BGR2YUV
+    83: (3, ("uint8", "uint16", "float32")),  # RGB2YUV
+    84: (3, ("uint8", "uint16", "float32")),  # YUV2BGR
+    85: (3, ("uint8", "uint16", "float32")),  # YUV2RGB
 }
 
 
@@ -43,7 +43,7 @@ _CODES: dict[int, tuple[int, tuple[str, ...]]] = {
 def _cvtcolor_cases(draw: st.DrawFn) -> Case:
     code = draw(st.sampled_from(sorted(_CODES)))
     channels, dtypes = _CODES[code]
-    img = draw(images(dtypes=dtypes, channels=(channels,)))
+    img = draw(images(dtypes=dtypes, channels=(channels,), overrange=True, nonfinite=True))
     return Case((img, code))
 
 
@@ -71,7 +71,17 @@ register(
         "cv2.cvtColor",
         lambda: _cvtcolor_cases(),
         compat="cvtColor",
-        bench=Bench(lambda i: Case((i, 6)), dtypes=("uint8",), channels=(3,)),
+        bench=Bench(lambda i: Case((i, 6)), dtypes=("uint8", "float32"), channels=(3,)),
+    ),
+    Entry(
+        "cvtColor",
+        "opencv",
+        lambda i, c: _cvt_no_ipp(i, c),
+        "cv2.cvtColor",
+        lambda: _cvtcolor_cases(),
+        variant="opencv-ipp-off",
+        ipp=False,
+        reason="",
     ),
     Entry(
         "rgb_to_gray",
@@ -121,6 +131,12 @@ register(
         "(measured 2.2e-16)",
     ),
 )
+
+
+def _cvt_no_ipp(image: np.ndarray, code: int) -> np.ndarray:
+    from cvref.compat import opencv
+
+    return opencv.cvtColor(image, code, ipp=False)
 
 
 def _cv2() -> Any:
