@@ -122,3 +122,46 @@ def test_bad_input(call, error, fragment):
     with pytest.raises(error) as info:
         call()
     assert fragment in str(info.value)
+
+
+@given(images(dtypes=("float64",), channels=(3,)))
+def test_cie_round_trips(img):
+    from cvref.color import (
+        lab_to_rgb,
+        lab_to_xyz,
+        luv_to_xyz,
+        rgb_to_lab,
+        rgb_to_xyz,
+        xyz_to_lab,
+        xyz_to_luv,
+        xyz_to_rgb,
+    )
+
+    xyz = rgb_to_xyz(img)
+    np.testing.assert_allclose(xyz_to_rgb(xyz), img, atol=1e-12)
+    np.testing.assert_allclose(lab_to_xyz(xyz_to_lab(xyz)), xyz, atol=1e-12)
+    np.testing.assert_allclose(luv_to_xyz(xyz_to_luv(xyz)), xyz, atol=1e-12)
+    np.testing.assert_allclose(lab_to_rgb(rgb_to_lab(img)), img, atol=1e-10)
+
+
+@given(st.sampled_from(["D65", "D50"]))
+def test_white_maps_to_l100_a0_b0(white):
+    from cvref.color import xyz_to_lab, xyz_to_luv
+    from cvref.color._cie import white_xyz
+
+    w = white_xyz(white)
+    np.testing.assert_allclose(xyz_to_lab(w, white=white), [100, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(xyz_to_luv(w, white=white), [100, 0, 0], atol=1e-12)
+
+
+@given(st.integers(0, 2**32 - 1), st.sampled_from(["CIE 1976", "CIE 2000"]))
+def test_delta_e_is_zero_on_identical_colours_and_symmetric(seed, method):
+    from cvref.color import delta_e
+
+    rng = np.random.default_rng(seed)
+    a = rng.uniform([0, -100, -100], [100, 100, 100], (50, 3))
+    b = rng.uniform([0, -100, -100], [100, 100, 100], (50, 3))
+    np.testing.assert_array_equal(delta_e(a, a, method=method), 0.0)
+    d_ab, d_ba = delta_e(a, b, method=method), delta_e(b, a, method=method)
+    assert np.all(d_ab >= 0)
+    np.testing.assert_allclose(d_ab, d_ba, rtol=1e-12, atol=1e-12)

@@ -13,9 +13,24 @@ function             what
 `cmy_to_rgb`         its inverse
 `cmy_to_cmyk`        black extraction
 `cmyk_to_cmy`        its inverse
+`rgb_to_xyz`         CIE XYZ (D65) from sRGB; `xyz_to_rgb`
+`xyz_to_lab`         CIE L*a*b*; `lab_to_xyz`, `rgb_to_lab`, `lab_to_rgb`
+`xyz_to_luv`         CIE L*u*v*; `luv_to_xyz`
+`delta_e`            colour difference, CIE 1976 and CIEDE2000
 ===================  ==================================================
 """
 
+from cvref.color._cie import (
+    delta_e,
+    lab_to_rgb,
+    lab_to_xyz,
+    luv_to_xyz,
+    rgb_to_lab,
+    rgb_to_xyz,
+    xyz_to_lab,
+    xyz_to_luv,
+    xyz_to_rgb,
+)
 from cvref.color._cmyk import cmy_to_cmyk, cmy_to_rgb, cmyk_to_cmy, rgb_to_cmy
 from cvref.color._gray import gray_to_rgb, rgb_to_gray
 from cvref.color._transfer import linear_to_srgb, srgb_to_linear
@@ -25,11 +40,20 @@ __all__ = [
     "cmy_to_cmyk",
     "cmy_to_rgb",
     "cmyk_to_cmy",
+    "delta_e",
     "gray_to_rgb",
+    "lab_to_rgb",
+    "lab_to_xyz",
     "linear_to_srgb",
+    "luv_to_xyz",
     "rgb_to_cmy",
     "rgb_to_gray",
+    "rgb_to_lab",
+    "rgb_to_xyz",
     "rgb_to_ycbcr",
     "srgb_to_linear",
+    "xyz_to_lab",
+    "xyz_to_luv",
+    "xyz_to_rgb",
     "ycbcr_to_rgb",
 ]

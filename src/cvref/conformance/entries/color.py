@@ -143,3 +143,110 @@ def _cv2() -> Any:
     import cv2
 
     return cv2
+
+
+# --- CIE spaces and colour difference -------------------------------------------------
+
+
+def _triples(lo: tuple[float, ...], hi: tuple[float, ...], count: int = 1) -> Any:
+    """(N, 3) float64 arrays of colours drawn uniformly in [lo, hi], `count` of them."""
+
+    def cases() -> st.SearchStrategy[Case]:
+        def build(seed: int, n: int) -> Case:
+            rng = np.random.default_rng(seed)
+            return Case(tuple(rng.uniform(lo, hi, (n, 3)) for _ in range(count)))
+
+        return st.builds(build, st.integers(0, 2**32 - 1), st.integers(1, 300))
+
+    return cases
+
+
+_XYZ = _triples((0.0, 0.0, 0.0), (1.0, 1.05, 1.15))
+_LAB_PAIRS = _triples((0.0, -110.0, -110.0), (100.0, 110.0, 110.0), count=2)
+_D65_XY = np.array([0.3127, 0.3290])
+
+
+def _colour() -> Any:
+    import colour
+
+    return colour
+
+
+def _skimage_color() -> Any:
+    from skimage import color
+
+    return color
+
+
+register(
+    Entry(
+        "xyz_to_lab",
+        "colour",
+        core.xyz_to_lab,
+        lambda x: _colour().XYZ_to_Lab(x, illuminant=_D65_XY),
+        _XYZ,
+        tier=Close(rtol=0, atol=1e-12),
+        reason="the same CIE formula and constants (216/24389, 24389/27) and the same white "
+        "from (0.3127, 0.3290); operation order differs: measured 1.7e-13",
+    ),
+    Entry(
+        "xyz_to_luv",
+        "colour",
+        core.xyz_to_luv,
+        lambda x: _colour().XYZ_to_Luv(x, illuminant=_D65_XY),
+        _XYZ,
+        tier=Close(rtol=0, atol=1e-12),
+        reason="same formula and white; operation order differs: measured 2.3e-13",
+    ),
+    Entry(
+        "xyz_to_lab",
+        "skimage",
+        lambda x: core.xyz_to_lab(x, white=(0.95047, 1.0, 1.08883)),
+        lambda x: _skimage_color().xyz2lab(x),
+        _XYZ,
+        tier=Close(rtol=0, atol=2e-4),
+        reason="scikit-image's white is (0.95047, 1, 1.08883) (given here too) but it uses the "
+        "rounded constants 0.008856 and 7.787 instead of 216/24389 and 24389/27 / 116: a jump "
+        "of up to 1.8e-4 in L*a*b* near the linear segment",
+    ),
+    Entry(
+        "delta_e",
+        "colour",
+        core.delta_e,
+        lambda a, b: _colour().delta_E(a, b, method="CIE 2000"),
+        _LAB_PAIRS,
+        bench=Bench(
+            lambda i: Case((i.reshape(-1, 3)[:100000], i.reshape(-1, 3)[::-1][:100000])),
+            dtypes=("float64",),
+            channels=(3,),
+        ),
+    ),
+    Entry(
+        "delta_e",
+        "colour",
+        lambda a, b: core.delta_e(a, b, method="CIE 1976"),
+        lambda a, b: _colour().delta_E(a, b, method="CIE 1976"),
+        _LAB_PAIRS,
+        variant="colour-cie1976",
+    ),
+    Entry(
+        "delta_e",
+        "skimage",
+        core.delta_e,
+        lambda a, b: _skimage_color().deltaE_ciede2000(a, b),
+        _LAB_PAIRS,
+        tier=Close(rtol=0, atol=1e-12),
+        reason="CIEDE2000 in both, different operation order: measured 1.3e-13",
+    ),
+    Entry(
+        "rgb_to_xyz",
+        "colour",
+        core.rgb_to_xyz,
+        lambda x: _colour().sRGB_to_XYZ(x),
+        _triples((0.0, 0.0, 0.0), (1.0, 1.0, 1.0)),
+        tier=Close(rtol=0, atol=1.5e-4),
+        reason="colour's sRGB_to_XYZ uses the 4-decimal IEC 61966-2-1 matrix (0.4124, 0.3576, "
+        "...); cvref derives the matrix from the primaries and D65 to full precision. Bound: "
+        "three entries rounded at the 4th decimal, 3 x 5e-5; measured 6.2e-5",
+    ),
+)

@@ -1,0 +1,400 @@
+"""CIE XYZ, L*a*b*, L*u*v* and colour difference (Delta E)."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from cvref._core.validate import check_choice
+from cvref.color._common import colour_image, unit_scale
+from cvref.color._transfer import linear_to_srgb, srgb_to_linear
+
+__all__ = [
+    "WHITES",
+    "delta_e",
+    "lab_to_rgb",
+    "lab_to_xyz",
+    "luv_to_xyz",
+    "rgb_to_lab",
+    "rgb_to_xyz",
+    "xyz_to_lab",
+    "xyz_to_luv",
+    "xyz_to_rgb",
+]
+
+#: CIE 1931 2-degree chromaticities (x, y) of the named whites.
+WHITES: dict[str, tuple[float, float]] = {"D65": (0.3127, 0.3290), "D50": (0.3457, 0.3585)}
+_SRGB_PRIMARIES = ((0.64, 0.33), (0.30, 0.60), (0.15, 0.06))
+_EPSILON = 216 / 24389  # (6/29)**3
+_KAPPA = 24389 / 27  # (29/3)**3
+
+
+def white_xyz(white: str | tuple[float, float, float]) -> NDArray[np.float64]:
+    """XYZ (Y = 1) of a named white ("D65", "D50") or an explicit (X, Y, Z)."""
+    if isinstance(white, str):
+        x, y = WHITES[check_choice(white, "white", WHITES)]
+        return np.array([x / y, 1.0, (1 - x - y) / y])
+    xyz = np.asarray(white, dtype=np.float64)
+    if xyz.shape != (3,) or not np.all(np.isfinite(xyz)) or np.any(xyz <= 0):
+        raise ValueError(f"white must be 'D65', 'D50' or three positive numbers, got {white!r}")
+    return xyz
+
+
+@cache
+def srgb_matrix() -> NDArray[np.float64]:
+    """The linear-sRGB -> XYZ matrix, derived from the primaries and D65 (IEC 61966-2-1)."""
+    xy = np.array(_SRGB_PRIMARIES)
+    columns = np.stack([xy[:, 0] / xy[:, 1], np.ones(3), (1 - xy[:, 0] - xy[:, 1]) / xy[:, 1]])
+    scale = np.linalg.solve(columns, white_xyz("D65"))
+    return columns * scale
+
+
+def _apply(matrix: NDArray, v: NDArray) -> NDArray:
+    # plane-wise multiply-adds: a (3 x 3) per pixel product, no threaded BLAS
+    return np.stack(
+        [
+            matrix[i, 0] * v[..., 0] + matrix[i, 1] * v[..., 1] + matrix[i, 2] * v[..., 2]
+            for i in range(3)
+        ],
+        axis=-1,
+    )
+
+
+def _float_of(img: NDArray) -> tuple[NDArray[np.float64], np.dtype]:
+    out_type = img.dtype if img.dtype.kind == "f" else np.dtype(np.float64)
+    return img.astype(np.float64) / unit_scale(img.dtype), out_type
+
+
+def rgb_to_xyz(
+    image: ArrayLike, *, transfer: str | None = "srgb", channel_order: str = "rgb"
+) -> NDArray:
+    """CIE XYZ (D65, Y of white = 1) from sRGB.
+
+    Parameters
+    ----------
+    image : (..., 3) ndarray of uint8, uint16, float32 or float64
+        sRGB image; integers are scaled to [0, 1].
+    transfer : {"srgb", None}, optional
+        Decode the sRGB transfer function first (default) or treat the values as
+        linear already.
+    channel_order : {"rgb", "bgr"}, optional
+
+    Returns
+    -------
+    (..., 3) ndarray of float64 (float32 for float32 input)
+
+    Notes
+    -----
+    The matrix is derived from the sRGB primaries and the D65 white (x, y) =
+    (0.3127, 0.3290), as colour-science does; OpenCV and scikit-image use the
+    rounded Rec. 709 matrix (0.412453, 0.357580, ...) and OpenCV does not linearise.
+
+    Examples
+    --------
+    >>> rgb_to_xyz(np.array([1.0, 1.0, 1.0])).round(6).tolist()
+    [0.950456, 1.0, 1.089058]
+    """
+    img = colour_image(image, channels=(3,))
+    x, out_type = _float_of(img)
+    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
+    if channel_order == "bgr":
+        x = x[..., ::-1]
+    if transfer is not None:
+        check_choice(transfer, "transfer", ("srgb",))
+        x = srgb_to_linear(x)
+    return _apply(srgb_matrix(), x).astype(out_type)
+
+
+def xyz_to_rgb(
+    xyz: ArrayLike, *, transfer: str | None = "srgb", channel_order: str = "rgb"
+) -> NDArray:
+    """sRGB from CIE XYZ (D65), the inverse of `rgb_to_xyz`; not clipped.
+
+    Parameters
+    ----------
+    xyz : (..., 3) ndarray of float32 or float64
+    transfer : {"srgb", None}, optional
+    channel_order : {"rgb", "bgr"}, optional
+
+    Returns
+    -------
+    (..., 3) ndarray, float dtype of `xyz`; values outside [0, 1] are out of gamut.
+
+    Examples
+    --------
+    >>> xyz_to_rgb(np.array([0.950456, 1.0, 1.089058])).round(5).tolist()
+    [1.0, 1.0, 1.0]
+    """
+    v = colour_image(xyz, "xyz", channels=(3,))
+    out_type = v.dtype if v.dtype.kind == "f" else np.dtype(np.float64)
+    rgb = _apply(np.linalg.inv(srgb_matrix()), v.astype(np.float64))
+    if transfer is not None:
+        check_choice(transfer, "transfer", ("srgb",))
+        rgb = linear_to_srgb(rgb)
+    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
+    return (rgb if channel_order == "rgb" else rgb[..., ::-1]).astype(out_type)
+
+
+def _f(t: NDArray) -> NDArray:
+    return np.where(t > _EPSILON, np.cbrt(t), (_KAPPA * t + 16) / 116)
+
+
+def _f_inv(f: NDArray) -> NDArray:
+    return np.where(f**3 > _EPSILON, f**3, (116 * f - 16) / _KAPPA)
+
+
+def xyz_to_lab(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
+    """CIE 1976 L*a*b* from XYZ: ``L = 116 f(Y/Yn) - 16``, ``a = 500 (f(X/Xn) - f(Y/Yn))``,
+    ``b = 200 (f(Y/Yn) - f(Z/Zn))``.
+
+    Parameters
+    ----------
+    xyz : (..., 3) ndarray of float32 or float64
+        XYZ with Y of white = 1.
+    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+        Reference white (2-degree observer, from its chromaticity).
+
+    Returns
+    -------
+    (..., 3) ndarray, float dtype of `xyz`; L* in 0..100 for Y in [0, 1].
+
+    Notes
+    -----
+    ``f(t) = cbrt(t)`` above ``epsilon = 216/24389``, else ``(kappa t + 16) / 116`` with
+    ``kappa = 24389/27`` (the exact CIE constants, as OpenCV and colour-science;
+    scikit-image uses 0.008856 and 7.787, conformance entry ``xyz_to_lab/skimage``).
+
+    References
+    ----------
+    .. [1] CIE 015:2018, Colorimetry, 4th ed., section 8.2.1.
+
+    Examples
+    --------
+    >>> xyz_to_lab(np.array([0.950456, 1.0, 1.089058])).round(4).tolist()
+    [100.0, 0.0, -0.0]
+    """
+    v = colour_image(xyz, "xyz", channels=(3,))
+    out_type = v.dtype if v.dtype.kind == "f" else np.dtype(np.float64)
+    t = v.astype(np.float64) / white_xyz(white)
+    fx, fy, fz = (_f(t[..., i]) for i in range(3))
+    return np.stack([116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)], axis=-1).astype(out_type)
+
+
+def lab_to_xyz(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
+    """XYZ from CIE L*a*b*, the exact inverse of `xyz_to_lab`.
+
+    Parameters
+    ----------
+    lab : (..., 3) ndarray of float32 or float64
+    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+
+    Returns
+    -------
+    (..., 3) ndarray, float dtype of `lab`
+
+    Examples
+    --------
+    >>> lab_to_xyz(np.array([100.0, 0.0, 0.0])).round(6).tolist()
+    [0.950456, 1.0, 1.089058]
+    """
+    v = colour_image(lab, "lab", channels=(3,)).astype(np.float64)
+    fy = (v[..., 0] + 16) / 116
+    fx = fy + v[..., 1] / 500
+    fz = fy - v[..., 2] / 200
+    out = np.stack([_f_inv(fx), _f_inv(fy), _f_inv(fz)], axis=-1) * white_xyz(white)
+    return out.astype(np.asarray(lab).dtype if np.asarray(lab).dtype.kind == "f" else np.float64)
+
+
+def _uv(xyz: NDArray) -> tuple[NDArray, NDArray]:
+    d = xyz[..., 0] + 15 * xyz[..., 1] + 3 * xyz[..., 2]
+    safe = np.where(d > 0, d, 1.0)
+    return (
+        np.where(d > 0, 4 * xyz[..., 0] / safe, 0.0),
+        np.where(d > 0, 9 * xyz[..., 1] / safe, 0.0),
+    )
+
+
+def xyz_to_luv(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
+    """CIE 1976 L*u*v*: ``L = 116 f(Y/Yn) - 16``, ``u = 13 L (u' - u'n)``, ``v = 13 L (v' - v'n)``.
+
+    Parameters
+    ----------
+    xyz : (..., 3) ndarray of float32 or float64
+    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+
+    Returns
+    -------
+    (..., 3) ndarray, float dtype of `xyz`; black (X + 15Y + 3Z = 0) maps to (0, 0, 0).
+
+    Examples
+    --------
+    >>> xyz_to_luv(np.array([0.950456, 1.0, 1.089058])).round(4).tolist()
+    [100.0, 0.0, 0.0]
+    """
+    v = colour_image(xyz, "xyz", channels=(3,))
+    out_type = v.dtype if v.dtype.kind == "f" else np.dtype(np.float64)
+    x = v.astype(np.float64)
+    wn = white_xyz(white)
+    un, vn = _uv(wn)
+    up, vp = _uv(x)
+    lum = 116 * _f(x[..., 1] / wn[1]) - 16
+    return np.stack([lum, 13 * lum * (up - un), 13 * lum * (vp - vn)], axis=-1).astype(out_type)
+
+
+def luv_to_xyz(luv: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
+    """XYZ from CIE L*u*v*, the inverse of `xyz_to_luv` (L* = 0 gives black).
+
+    Parameters
+    ----------
+    luv : (..., 3) ndarray of float32 or float64
+    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+
+    Returns
+    -------
+    (..., 3) ndarray, float dtype of `luv`
+
+    Examples
+    --------
+    >>> luv_to_xyz(np.array([100.0, 0.0, 0.0])).round(6).tolist()
+    [0.950456, 1.0, 1.089058]
+    """
+    src = colour_image(luv, "luv", channels=(3,))
+    v = src.astype(np.float64)
+    wn = white_xyz(white)
+    un, vn = _uv(wn)
+    lum = v[..., 0]
+    y = _f_inv((lum + 16) / 116) * wn[1]
+    safe = np.where(lum != 0, 13 * lum, 1.0)
+    up = np.where(lum != 0, v[..., 1] / safe + un, un)
+    vp = np.where(lum != 0, v[..., 2] / safe + vn, vn)
+    x = y * 9 * up / (4 * vp)
+    z = y * (12 - 3 * up - 20 * vp) / (4 * vp)
+    out = np.stack([x, y, z], axis=-1)
+    out[lum == 0] = 0.0
+    return out.astype(src.dtype if src.dtype.kind == "f" else np.float64)
+
+
+def rgb_to_lab(image: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
+    """L*a*b* of an sRGB image: ``xyz_to_lab(rgb_to_xyz(image), white=white)``.
+
+    Parameters
+    ----------
+    image : (..., 3) ndarray of uint8, uint16, float32 or float64
+    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+        The Lab reference white (the sRGB white is D65; no chromatic adaptation).
+
+    Returns
+    -------
+    (..., 3) ndarray of float64 (float32 for float32 input)
+
+    Examples
+    --------
+    >>> rgb_to_lab(np.array([[[255, 255, 255]]], np.uint8)).round(4).tolist()
+    [[[100.0, 0.0, 0.0]]]
+    """
+    return xyz_to_lab(rgb_to_xyz(image), white=white)
+
+
+def lab_to_rgb(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
+    """sRGB (float, not clipped) from L*a*b*: ``xyz_to_rgb(lab_to_xyz(lab))``.
+
+    Parameters
+    ----------
+    lab : (..., 3) ndarray of float32 or float64
+    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+
+    Returns
+    -------
+    (..., 3) ndarray, float dtype of `lab`
+
+    Examples
+    --------
+    >>> lab_to_rgb(np.array([100.0, 0.0, 0.0])).round(5).tolist()
+    [1.0, 1.0, 1.0]
+    """
+    return xyz_to_rgb(lab_to_xyz(lab, white=white))
+
+
+_METHODS = ("CIE 1976", "CIE 2000")
+
+
+def delta_e(lab1: ArrayLike, lab2: ArrayLike, *, method: str = "CIE 2000") -> NDArray:
+    """Colour difference between two L*a*b* colours.
+
+    Parameters
+    ----------
+    lab1, lab2 : (..., 3) ndarray of float32 or float64
+        L*a*b* colours, broadcast against each other.
+    method : {"CIE 1976", "CIE 2000"}, optional
+        Euclidean distance (Delta E*ab), or CIEDE2000 with kL = kC = kH = 1.
+
+    Returns
+    -------
+    (...) ndarray of float64
+
+    Notes
+    -----
+    CIEDE2000 follows Sharma, Wu and Dalal's implementation notes: the a* axis is
+    rescaled by ``1 + G`` with ``G = 0.5 (1 - sqrt(C^7 / (C^7 + 25^7)))`` of the mean
+    chroma, hue angles in degrees in [0, 360), the mean hue taken across the 0/360
+    seam, and a hue difference of 0 where either chroma is 0.
+
+    References
+    ----------
+    .. [1] G. Sharma, W. Wu, E. N. Dalal, "The CIEDE2000 color-difference formula:
+       implementation notes, supplementary test data, and mathematical
+       observations", Color Research & Application 30(1), 2005, pp. 21-30.
+
+    Examples
+    --------
+    >>> round(float(delta_e([50.0, 2.6772, -79.7751], [50.0, 0.0, -82.7485])), 4)
+    2.0425
+    """
+    m = check_choice(method, "method", _METHODS)
+    a = np.asarray(colour_image(lab1, "lab1", channels=(3,)), dtype=np.float64)
+    b = np.asarray(colour_image(lab2, "lab2", channels=(3,)), dtype=np.float64)
+    if m == "CIE 1976":
+        return np.sqrt(np.sum((a - b) ** 2, axis=-1))
+    l1, a1, b1 = a[..., 0], a[..., 1], a[..., 2]
+    l2, a2, b2 = b[..., 0], b[..., 1], b[..., 2]
+    c_mean = (np.hypot(a1, b1) + np.hypot(a2, b2)) / 2
+    g = 0.5 * (1 - np.sqrt(c_mean**7 / (c_mean**7 + 25.0**7)))
+    a1p, a2p = (1 + g) * a1, (1 + g) * a2
+    c1p, c2p = np.hypot(a1p, b1), np.hypot(a2p, b2)
+    h1p = np.degrees(np.arctan2(b1, a1p)) % 360
+    h2p = np.degrees(np.arctan2(b2, a2p)) % 360
+    dl = l2 - l1
+    dc = c2p - c1p
+    zero = (c1p * c2p) == 0
+    dh = h2p - h1p
+    dh = np.where(dh > 180, dh - 360, np.where(dh < -180, dh + 360, dh))
+    dh = np.where(zero, 0.0, dh)
+    dhh = 2 * np.sqrt(c1p * c2p) * np.sin(np.radians(dh / 2))
+    l_mean = (l1 + l2) / 2
+    cp_mean = (c1p + c2p) / 2
+    hsum = h1p + h2p
+    h_mean = np.where(
+        zero,
+        hsum,
+        np.where(
+            np.abs(h1p - h2p) <= 180,
+            hsum / 2,
+            np.where(hsum < 360, (hsum + 360) / 2, (hsum - 360) / 2),
+        ),
+    )
+    t = (
+        1
+        - 0.17 * np.cos(np.radians(h_mean - 30))
+        + 0.24 * np.cos(np.radians(2 * h_mean))
+        + 0.32 * np.cos(np.radians(3 * h_mean + 6))
+        - 0.20 * np.cos(np.radians(4 * h_mean - 63))
+    )
+    d_theta = 30 * np.exp(-(((h_mean - 275) / 25) ** 2))
+    rc = 2 * np.sqrt(cp_mean**7 / (cp_mean**7 + 25.0**7))
+    sl = 1 + 0.015 * (l_mean - 50) ** 2 / np.sqrt(20 + (l_mean - 50) ** 2)
+    sc = 1 + 0.045 * cp_mean
+    sh = 1 + 0.015 * cp_mean * t
+    rt = -np.sin(np.radians(2 * d_theta)) * rc
+    return np.sqrt((dl / sl) ** 2 + (dc / sc) ** 2 + (dhh / sh) ** 2 + rt * (dc / sc) * (dhh / sh))
