@@ -165,3 +165,36 @@ def test_delta_e_is_zero_on_identical_colours_and_symmetric(seed, method):
     d_ab, d_ba = delta_e(a, b, method=method), delta_e(b, a, method=method)
     assert np.all(d_ab >= 0)
     np.testing.assert_allclose(d_ab, d_ba, rtol=1e-12, atol=1e-12)
+
+
+@given(images(dtypes=("float64",), channels=(3,)), st.sampled_from([360.0, 1.0, 180.0, 256.0]))
+def test_hsv_and_hls_round_trip_floats(img, turn):
+    from cvref.color import hls_to_rgb, hsv_to_rgb, rgb_to_hls, rgb_to_hsv
+
+    np.testing.assert_allclose(
+        hsv_to_rgb(rgb_to_hsv(img, hue_scale=turn), hue_scale=turn), img, atol=1e-12
+    )
+    np.testing.assert_allclose(
+        hls_to_rgb(rgb_to_hls(img, hue_scale=turn), hue_scale=turn), img, atol=1e-12
+    )
+
+
+@given(images(dtypes=("uint8",), channels=(1,)))
+def test_gray_has_no_hue_or_saturation(gray):
+    from cvref.color import rgb_to_hls, rgb_to_hsv
+
+    hsv = rgb_to_hsv(gray_to_rgb(gray))
+    np.testing.assert_array_equal(hsv[..., 0], 0)
+    np.testing.assert_array_equal(hsv[..., 1], 0)
+    np.testing.assert_array_equal(hsv[..., 2], gray)
+    np.testing.assert_array_equal(rgb_to_hls(gray_to_rgb(gray))[..., 2], 0)
+
+
+def test_hue_wraps_to_zero_not_a_full_turn():
+    from cvref.color import rgb_to_hsv
+
+    # pure red with a touch of blue: hue 359.x degrees rounds to 360 -> wraps to 0
+    px = np.array([[[255, 0, 1]]], np.uint8)
+    assert int(rgb_to_hsv(px)[0, 0, 0]) in (0, 179)
+    h = rgb_to_hsv(np.array([[[1.0, 0.0, 1e-9]]]))[0, 0, 0]
+    assert 0 <= h < 360

@@ -5,6 +5,8 @@ function             what
 ===================  ==================================================
 `rgb_to_gray`        luma (BT.601 / BT.709 weights, encoded or linear)
 `gray_to_rgb`        replicate gray into 3 (or 4) channels
+`rgb_to_hsv`         hue, saturation, value; `hsv_to_rgb`
+`rgb_to_hls`         hue, lightness, saturation; `hls_to_rgb`
 `rgb_to_ycbcr`       Y'CbCr, BT.601 / 709 / 2020, full or studio range
 `ycbcr_to_rgb`       its inverse
 `srgb_to_linear`     sRGB decoding (IEC 61966-2-1)
@@ -33,6 +35,7 @@ from cvref.color._cie import (
 )
 from cvref.color._cmyk import cmy_to_cmyk, cmy_to_rgb, cmyk_to_cmy, rgb_to_cmy
 from cvref.color._gray import gray_to_rgb, rgb_to_gray
+from cvref.color._hsv import hls_to_rgb, hsv_to_rgb, rgb_to_hls, rgb_to_hsv
 from cvref.color._transfer import linear_to_srgb, srgb_to_linear
 from cvref.color._ycbcr import rgb_to_ycbcr, ycbcr_to_rgb
 
@@ -42,12 +45,16 @@ __all__ = [
     "cmyk_to_cmy",
     "delta_e",
     "gray_to_rgb",
+    "hls_to_rgb",
+    "hsv_to_rgb",
     "lab_to_rgb",
     "lab_to_xyz",
     "linear_to_srgb",
     "luv_to_xyz",
     "rgb_to_cmy",
     "rgb_to_gray",
+    "rgb_to_hls",
+    "rgb_to_hsv",
     "rgb_to_lab",
     "rgb_to_xyz",
     "rgb_to_ycbcr",

@@ -130,11 +130,13 @@ def _combine(parts: list[Comparison]) -> Comparison:
     )
 
 
-def compare(candidate: Any, oracle: Any) -> Comparison:
+def compare(candidate: Any, oracle: Any, periodic: tuple[int, float] | None = None) -> Comparison:
     """Compare two outputs (arrays, scalars or sequences) element by element.
 
     A tuple of outputs (``(counts, bin_centres)``) is compared part by part; the
-    worst location then starts with the part's index.
+    worst location then starts with the part's index. ``periodic = (channel,
+    period)`` measures that last-axis channel around a circle (a hue of 179 and one
+    of 0 are 1 apart with period 180).
 
     Examples
     --------
@@ -170,6 +172,11 @@ def compare(candidate: Any, oracle: Any) -> Comparison:
     same = np.asarray((af == bf) | (np.isnan(af) & np.isnan(bf)))
     d[same] = 0.0
     d[np.isnan(d)] = np.inf  # NaN against a number, or inf - inf of opposite signs
+    if periodic is not None and d.ndim and d.shape[-1] > periodic[0]:
+        ch, period = periodic
+        around = np.minimum(d[..., ch], np.abs(period - d[..., ch]))
+        d[..., ch] = around
+        same[..., ch] |= around == 0
     n_diff = int(np.count_nonzero(~same))
     flat = int(np.argmax(d))
     worst = tuple(int(i) for i in np.unravel_index(flat, d.shape)) if d.ndim else ()

@@ -147,6 +147,8 @@ class Entry:
         For OpenCV: run the oracle with IPP on or off (None: the library default).
     bench : Bench, optional
         How to time it.
+    periodic : (int, float), optional
+        A last-axis channel compared around a circle of that period (hue).
     outputs : tuple of str
         Keyword arguments that are output buffers the op writes into (``dst``,
         ``hist``), left out of the "inputs are never modified" check.
@@ -171,6 +173,7 @@ class Entry:
     bench: Bench | None = None
     call: Callable[..., Any] | None = None
     outputs: tuple[str, ...] = ()
+    periodic: tuple[int, float] | None = None
 
     def __post_init__(self) -> None:
         if self.oracle not in ORACLES:

@@ -141,7 +141,7 @@ def run_case(
         return compare(0, 0), "the candidate modified its input"
     with _ipp(entry):
         want = _call(oracle, case)
-    cmp = compare(got, want)
+    cmp = compare(got, want, entry.periodic)
     return cmp, entry.tier.check(cmp, got, want)
 
 

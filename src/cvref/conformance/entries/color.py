@@ -250,3 +250,92 @@ register(
         "three entries rounded at the 4th decimal, 3 x 5e-5; measured 6.2e-5",
     ),
 )
+
+
+# --- HSV and HLS (core) -------------------------------------------------------------------
+
+
+def _cv2_code(name: str) -> Any:
+    return lambda i: _cv2().cvtColor(i, getattr(_cv2(), name))
+
+
+register(
+    Entry(
+        "rgb_to_hsv",
+        "opencv",
+        core.rgb_to_hsv,
+        _cv2_code("COLOR_RGB2HSV"),
+        _rgb(("uint8",)),
+        tier=Lsb(1, 0.02),
+        periodic=(0, 180),
+        reason="OpenCV's 8-bit HSV divides through fixed-point reciprocal tables; cvref computes "
+        "the hexcone in float64 and rounds half to even (hue compared around its 180 circle). "
+        "Measured on all 2^24 colours: 1.1% of values differ, by one level",
+        bench=Bench(lambda i: Case((i,)), dtypes=("uint8", "float32"), channels=(3,)),
+    ),
+    Entry(
+        "rgb_to_hsv",
+        "opencv",
+        lambda i: core.rgb_to_hsv(i, hue_scale=256),
+        _cv2_code("COLOR_RGB2HSV_FULL"),
+        _rgb(("uint8",)),
+        variant="opencv-full",
+        tier=Lsb(1, 0.02),
+        periodic=(0, 256),
+        reason="as rgb_to_hsv/opencv with OpenCV's 0..255 hue (256 to a turn); measured 0.95% "
+        "of values differ, by one level",
+    ),
+    Entry(
+        "rgb_to_hls",
+        "opencv",
+        core.rgb_to_hls,
+        _cv2_code("COLOR_RGB2HLS"),
+        _rgb(("uint8",)),
+        tier=Lsb(1, 0.1),
+        periodic=(0, 180),
+        reason="OpenCV's 8-bit HLS runs its float path and rounds; cvref's float64 hexcone "
+        "rounds ties apart (measured on all 2^24 colours: 6.4% of values, by one level)",
+    ),
+    Entry(
+        "rgb_to_hls",
+        "opencv",
+        lambda i: core.rgb_to_hls(i, hue_scale=256),
+        _cv2_code("COLOR_RGB2HLS_FULL"),
+        _rgb(("uint8",)),
+        variant="opencv-full",
+        tier=Lsb(1, 0.3),
+        periodic=(0, 256),
+        reason="OpenCV routes 8-bit HLS_FULL through IPP, whose rounding is not public: "
+        "measured on all 2^24 colours, 25% of values differ, never by more than one level",
+    ),
+    Entry(
+        "rgb_to_hsv",
+        "skimage",
+        lambda i: core.rgb_to_hsv(i, hue_scale=1),
+        lambda i: _skimage_color().rgb2hsv(i),
+        _rgb(("float64",)),
+        periodic=(0, 1.0),
+        tier=Close(rtol=0, atol=4.5e-16),
+        reason="the same hexcone in float64 with another operation order: measured 2.2e-16",
+    ),
+    Entry(
+        "hsv_to_rgb",
+        "skimage",
+        lambda i: core.hsv_to_rgb(i, hue_scale=1),
+        lambda i: _skimage_color().hsv2rgb(i),
+        _rgb(("float64",)),
+        tier=Close(rtol=0, atol=4.5e-16),
+        reason="the same sector formula in float64, another operation order: measured 2.2e-16",
+    ),
+    Entry(
+        "rgb_to_hls",
+        "colour",
+        lambda i: core.rgb_to_hls(i, hue_scale=1)[..., [0, 2, 1]],
+        lambda i: _colour().RGB_to_HSL(i),
+        _rgb(("float64",)),
+        periodic=(0, 1.0),
+        tier=Close(rtol=0, atol=4.5e-16),
+        reason="colour's RGB_to_HSL is (H, S, L), compared after reordering ours; another "
+        "operation order in float64: measured 3.3e-16",
+    ),
+)
