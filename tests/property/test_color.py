@@ -198,3 +198,39 @@ def test_hue_wraps_to_zero_not_a_full_turn():
     assert int(rgb_to_hsv(px)[0, 0, 0]) in (0, 179)
     h = rgb_to_hsv(np.array([[[1.0, 0.0, 1e-9]]]))[0, 0, 0]
     assert 0 <= h < 360
+
+
+@given(
+    images(dtypes=("uint8", "float64"), channels=(3,)).filter(lambda i: min(i.shape[:2]) >= 2),
+    st.sampled_from(["RGGB", "BGGR", "GRBG", "GBRG"]),
+)
+def test_demosaic_keeps_samples_and_recovers_flat_colour(img, pattern):
+    from cvref.color import bayer_mosaic, demosaic
+
+    mosaic = bayer_mosaic(img, pattern=pattern)
+    out = demosaic(mosaic, pattern=pattern)
+    assert out.shape == img.shape
+    assert out.dtype == img.dtype
+    np.testing.assert_array_equal(bayer_mosaic(out, pattern=pattern), mosaic)  # samples kept
+    flat = np.broadcast_to(img[:1, :1], img.shape).copy()
+    np.testing.assert_array_equal(
+        demosaic(bayer_mosaic(flat, pattern=pattern), pattern=pattern), flat
+    )
+
+
+@given(images(dtypes=("uint8", "float64"), channels=(3,)))
+def test_white_balance_of_a_neutral_scene_is_the_identity(img):
+    from cvref.color import white_balance
+
+    gray = np.repeat(img[..., 1:2], 3, axis=-1)
+    if gray.max() > 0:
+        out = white_balance(gray, method="gray-world")
+        if img.dtype == np.uint8:
+            np.testing.assert_array_equal(out, gray)
+        else:  # the gains are 1 to the last bit
+            np.testing.assert_allclose(out, gray, rtol=4.5e-16, atol=0)
+    if np.all(img.reshape(-1, 3).max(axis=0) > 0):
+        # white patch: every channel's maximum becomes white
+        top = 255 if img.dtype == np.uint8 else 1.0
+        wp = white_balance(img, method="white-patch")
+        np.testing.assert_allclose(wp.reshape(-1, 3).max(axis=0), top, rtol=1e-15)

@@ -19,9 +19,13 @@ function             what
 `xyz_to_lab`         CIE L*a*b*; `lab_to_xyz`, `rgb_to_lab`, `lab_to_rgb`
 `xyz_to_luv`         CIE L*u*v*; `luv_to_xyz`
 `delta_e`            colour difference, CIE 1976 and CIEDE2000
+`white_balance`      gray-world and white-patch gains
+`bayer_mosaic`       sample RGB through a Bayer filter; `demosaic` (bilinear)
 ===================  ==================================================
 """
 
+from cvref.color._balance import white_balance
+from cvref.color._bayer import bayer_mosaic, demosaic
 from cvref.color._cie import (
     delta_e,
     lab_to_rgb,
@@ -40,10 +44,12 @@ from cvref.color._transfer import linear_to_srgb, srgb_to_linear
 from cvref.color._ycbcr import rgb_to_ycbcr, ycbcr_to_rgb
 
 __all__ = [
+    "bayer_mosaic",
     "cmy_to_cmyk",
     "cmy_to_rgb",
     "cmyk_to_cmy",
     "delta_e",
+    "demosaic",
     "gray_to_rgb",
     "hls_to_rgb",
     "hsv_to_rgb",
@@ -59,6 +65,7 @@ __all__ = [
     "rgb_to_xyz",
     "rgb_to_ycbcr",
     "srgb_to_linear",
+    "white_balance",
     "xyz_to_lab",
     "xyz_to_luv",
     "xyz_to_rgb",

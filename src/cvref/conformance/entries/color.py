@@ -339,3 +339,44 @@ register(
         "operation order in float64: measured 3.3e-16",
     ),
 )
+
+
+# --- Bayer ------------------------------------------------------------------------------
+
+_BAYER = {
+    "RGGB": "COLOR_BayerBG2RGB",
+    "GRBG": "COLOR_BayerGB2RGB",
+    "BGGR": "COLOR_BayerRG2RGB",
+    "GBRG": "COLOR_BayerGR2RGB",
+}
+
+
+@st.composite
+def _mosaic_cases(draw: st.DrawFn) -> Case:
+    img = draw(
+        images(dtypes=("uint8", "uint16"), channels=(1,), views=False).filter(
+            lambda i: min(i.shape) >= 3
+        )
+    )
+    return Case((img, draw(st.sampled_from(sorted(_BAYER)))))
+
+
+def _interior(a: np.ndarray) -> np.ndarray:
+    return a[1:-1, 1:-1]
+
+
+register(
+    Entry(
+        "demosaic",
+        "opencv",
+        lambda m, p: _interior(core.demosaic(m, pattern=p)),
+        lambda m, p: _interior(_cv2().cvtColor(m, getattr(_cv2(), _BAYER[p]))),
+        lambda: _mosaic_cases(),
+        tier=Lsb(1, 0.2),
+        reason="bilinear in both, on the interior (borders differ by design: cvref mirrors the "
+        "mosaic, OpenCV copies its second row/column outwards). OpenCV rounds the 2- and "
+        "4-sample means half up in integers, cvref half to even: measured 12.5% of values "
+        "differ, by one level. OpenCV's BayerBG is the RGGB sensor, BayerGB GRBG, BayerRG "
+        "BGGR, BayerGR GBRG",
+    ),
+)
