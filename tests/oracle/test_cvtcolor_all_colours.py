@@ -45,3 +45,20 @@ def test_round_trip_through_opencv_ycrcb_loses_at_most_one_level(every_colour):
     err = np.abs(back.astype(np.int16) - every_colour)
     # Measured: 1 level at most, the bound OpenCV's own tests use for 8-bit YCrCb is 2.
     assert err.max() <= 1
+
+
+@pytest.mark.parametrize("dtype", ["uint8", "uint16"])
+def test_bayer_every_small_size_and_code(dtype):
+    """Bilinear demosaicing, every size from 1x1 to 13x13 (borders, thin mosaics)."""
+    rng = np.random.default_rng(5)
+    top = np.iinfo(dtype).max
+    codes = [46, 47, 48, 49, 139, 140, 141, 142, 86, 87, 88, 89]
+    failures = []
+    for h in range(1, 14):
+        for w in range(1, 14):
+            mosaic = rng.integers(0, top, (h, w), endpoint=True).astype(dtype)
+            for code in codes:
+                got, want = cvc.cvtColor(mosaic, code), cv2.cvtColor(mosaic, code)
+                if got.shape != want.shape or not np.array_equal(got, want):
+                    failures.append((h, w, code))
+    assert not failures, failures[:10]

@@ -35,6 +35,7 @@ from cvref._core.dtypes import SUPPORTED_DTYPES, dtype_max
 from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32
 from cvref._core.validate import check_array
+from cvref.color._bayer import _sites
 
 __all__ = [
     "COLOR_BGR2BGRA",
@@ -62,6 +63,22 @@ __all__ = [
     "COLOR_YUV2BGR",
     "COLOR_YUV2RGB",
     "COLOR_BGR2YCrCb",
+    "COLOR_BayerBG2BGR",
+    "COLOR_BayerBG2BGRA",
+    "COLOR_BayerBG2GRAY",
+    "COLOR_BayerBG2RGB",
+    "COLOR_BayerGB2BGR",
+    "COLOR_BayerGB2BGRA",
+    "COLOR_BayerGB2GRAY",
+    "COLOR_BayerGB2RGB",
+    "COLOR_BayerGR2BGR",
+    "COLOR_BayerGR2BGRA",
+    "COLOR_BayerGR2GRAY",
+    "COLOR_BayerGR2RGB",
+    "COLOR_BayerRG2BGR",
+    "COLOR_BayerRG2BGRA",
+    "COLOR_BayerRG2GRAY",
+    "COLOR_BayerRG2RGB",
     "COLOR_RGB2YCrCb",
     "COLOR_YCrCb2BGR",
     "COLOR_YCrCb2RGB",
@@ -79,6 +96,16 @@ COLOR_GRAY2BGR = COLOR_GRAY2RGB = 8
 COLOR_GRAY2BGRA = COLOR_GRAY2RGBA = 9
 COLOR_BGR2YCrCb, COLOR_RGB2YCrCb, COLOR_YCrCb2BGR, COLOR_YCrCb2RGB = 36, 37, 38, 39
 COLOR_BGR2YUV, COLOR_RGB2YUV, COLOR_YUV2BGR, COLOR_YUV2RGB = 82, 83, 84, 85
+
+# Bayer codes are named by the second row's second and third pixels:
+# BG = an RGGB sensor, GB = GRBG, RG = BGGR, GR = GBRG.
+COLOR_BayerBG2BGR, COLOR_BayerGB2BGR, COLOR_BayerRG2BGR, COLOR_BayerGR2BGR = 46, 47, 48, 49
+COLOR_BayerBG2RGB, COLOR_BayerGB2RGB, COLOR_BayerRG2RGB, COLOR_BayerGR2RGB = 48, 49, 46, 47
+COLOR_BayerBG2BGRA, COLOR_BayerGB2BGRA, COLOR_BayerRG2BGRA, COLOR_BayerGR2BGRA = 139, 140, 141, 142
+COLOR_BayerBG2GRAY, COLOR_BayerGB2GRAY, COLOR_BayerRG2GRAY, COLOR_BayerGR2GRAY = 86, 87, 88, 89
+_BAYER_SENSOR = {46: "RGGB", 47: "GRBG", 48: "BGGR", 49: "GBRG"}
+_BAYER_BGRA = {139: 46, 140: 47, 141: 48, 142: 49}
+_BAYER_GRAY = {86: 46, 87: 47, 88: 48, 89: 49}
 
 # code -> (source channels, whether the source is BGR-ordered)
 _TO_GRAY = {6: (3, True), 7: (3, False), 10: (4, True), 11: (4, False)}
@@ -268,7 +295,87 @@ def cvtColor(
         b = y + _descale(db * to_b, 14)
         planes = (b, g, r) if bgr else (r, g, b)
         return _into(dst, _sat(np.stack(planes, axis=-1), img.dtype))
+    if code in _BAYER_SENSOR or code in _BAYER_BGRA or code in _BAYER_GRAY:
+        _channels(img, 1, code)
+        if img.dtype.kind == "f":
+            raise TypeError(f"Bayer codes take uint8 or uint16 mosaics, got {img.dtype}")
+        raw = img if img.ndim == 2 else img[..., 0]
+        if code in _BAYER_GRAY:
+            return _into(dst, _bayer_gray(raw, _BAYER_SENSOR[_BAYER_GRAY[code]]))
+        bgr = _bayer_bgr(raw, _BAYER_SENSOR[_BAYER_BGRA.get(code, code)])
+        if code in _BAYER_BGRA:
+            # OpenCV: colours are 0 for mosaics under 3 pixels either way; the alpha is
+            # 0 only when there are fewer than 3 rows (measured)
+            thin = raw.shape[0] < 3
+            alpha = np.full((*raw.shape, 1), 0 if thin else dtype_max(raw.dtype), raw.dtype)
+            bgr = np.concatenate([bgr, alpha], axis=-1)
+        return _into(dst, bgr)
     raise NotImplementedError(f"cvtColor code {code} is not emulated yet")
+
+
+def _bayer_neighbours(raw: NDArray) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray, NDArray]:
+    """Interior (centre, north+south, west+east, diagonal sum, axial sum, sites) as int64."""
+    x = raw.astype(np.int64)
+    c = x[1:-1, 1:-1]
+    ns = x[:-2, 1:-1] + x[2:, 1:-1]
+    we = x[1:-1, :-2] + x[1:-1, 2:]
+    diag = x[:-2, :-2] + x[:-2, 2:] + x[2:, :-2] + x[2:, 2:]
+    return c, ns, we, diag, ns + we, x
+
+
+def _copy_borders(out: NDArray) -> NDArray:
+    out[0], out[-1] = out[1], out[-2]
+    out[:, 0], out[:, -1] = out[:, 1], out[:, -2]
+    return out
+
+
+def _bayer_bgr(raw: NDArray, sensor: str) -> NDArray:
+    """OpenCV's bilinear demosaicing to BGR: half-up integer means, copied borders."""
+    h, w = raw.shape
+    out = np.zeros((h, w, 3), raw.dtype)
+    if h < 3 or w < 3:
+        return out  # OpenCV returns zeros for mosaics thinner than 3 pixels
+    c, ns, we, diag, axial, _ = _bayer_neighbours(raw)
+    sites = _sites(sensor, (h, w))[1:-1, 1:-1]  # 0 R, 1 G, 2 B
+    row_colour = _sites(sensor, (h, w))[1:-1, :-2]  # the colour west of each pixel
+    planes = np.zeros((h - 2, w - 2, 3), np.int64)  # R, G, B
+    for colour in (0, 2):
+        other = 2 - colour
+        at = sites == colour
+        planes[..., colour] = np.where(at, c, planes[..., colour])
+        planes[..., 1] = np.where(at, (axial + 2) >> 2, planes[..., 1])
+        planes[..., other] = np.where(at, (diag + 2) >> 2, planes[..., other])
+    green = sites == 1
+    planes[..., 1] = np.where(green, c, planes[..., 1])
+    for colour in (0, 2):
+        in_row = green & (row_colour == colour)
+        planes[..., colour] = np.where(in_row, (we + 1) >> 1, planes[..., colour])
+        in_col = green & (row_colour != colour)
+        planes[..., colour] = np.where(in_col, (ns + 1) >> 1, planes[..., colour])
+    out[1:-1, 1:-1] = planes[..., ::-1].astype(raw.dtype)
+    return _copy_borders(out)
+
+
+def _bayer_gray(raw: NDArray, sensor: str) -> NDArray:
+    """OpenCV's Bayer to gray: luma from the raw neighbour sums, one rounding (16 bits)."""
+    h, w = raw.shape
+    out = np.zeros((h, w), raw.dtype)
+    if h < 3 or w < 3:
+        return out
+    c, ns, we, diag, axial, _ = _bayer_neighbours(raw)
+    sites = _sites(sensor, (h, w))[1:-1, 1:-1]
+    row_colour = _sites(sensor, (h, w))[1:-1, :-2]
+    weight = {0: 4899, 1: 9617, 2: 1868}
+    t = np.zeros(c.shape, np.int64)
+    for colour in (0, 2):
+        at = sites == colour
+        t = np.where(at, 4 * weight[colour] * c + weight[1] * axial + weight[2 - colour] * diag, t)
+    green = sites == 1
+    k_row = np.where(row_colour == 0, weight[0], weight[2])
+    k_other = np.where(row_colour == 0, weight[2], weight[0])
+    t = np.where(green, 4 * weight[1] * c + 2 * k_row * we + 2 * k_other * ns, t)
+    out[1:-1, 1:-1] = ((t + (1 << 15)) >> 16).astype(raw.dtype)
+    return _copy_borders(out)
 
 
 def _into(dst: NDArray | None, out: NDArray) -> NDArray:

@@ -36,6 +36,10 @@ _CODES: dict[int, tuple[int, tuple[str, ...]]] = {
     83: (3, ("uint8", "uint16", "float32")),  # RGB2YUV
     84: (3, ("uint8", "uint16", "float32")),  # YUV2BGR
     85: (3, ("uint8", "uint16", "float32")),  # YUV2RGB
+    **{
+        code: (1, ("uint8", "uint16"))
+        for code in (46, 47, 48, 49, 139, 140, 141, 142, 86, 87, 88, 89)
+    },
 }
 
 
