@@ -22,6 +22,7 @@ def map_rows(
     image: NDArray,
     formula: Callable[[NDArray[np.float64]], NDArray],
     dtype: DTypeLike | None = None,
+    shape: tuple[int, ...] | None = None,
 ) -> NDArray:
     """``formula(image.astype(float64)).astype(dtype)``, band by band of rows.
 
@@ -35,8 +36,11 @@ def map_rows(
     dtype : dtype-like, optional
         Output dtype (default: the dtype of `image`). Values are cast, not rounded:
         round inside `formula` for integer outputs.
+    shape : tuple of int, optional
+        Output shape, with the same rows as `image` (default: the shape of `image`),
+        e.g. (H, W) for a formula that reduces the channels.
     """
-    out = np.empty(image.shape, image.dtype if dtype is None else dtype)
+    out = np.empty(image.shape if shape is None else shape, image.dtype if dtype is None else dtype)
     per_row = max(1, int(np.prod(image.shape[1:])))
     rows = max(1, BAND_ELEMENTS // per_row)
     scratch = np.empty((min(rows, image.shape[0]), *image.shape[1:]), np.float64)

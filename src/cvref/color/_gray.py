@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.bands import map_rows
 from cvref._core.dtypes import SUPPORTED_DTYPES, dtype_max
 from cvref._core.errors import ShapeError
 from cvref._core.validate import check_array, check_choice
@@ -83,11 +84,21 @@ def rgb_to_gray(
         r, g, b = (p / scale for p in rgb_planes(img, channel_order))
         lin = w[0] * srgb_to_linear(r) + w[1] * srgb_to_linear(g) + w[2] * srgb_to_linear(b)
         return to_dtype(linear_to_srgb(lin) * scale, img.dtype)
-    r, g, b = rgb_planes(img, channel_order)
-    if abs(sum(w) - 1.0) < 1e-12:
-        # G + wR (R - G) + wB (B - G): the same sum, but a gray pixel maps exactly to itself
-        return to_dtype(g + w[0] * (r - g) + w[2] * (b - g), img.dtype)
-    return to_dtype(w[0] * r + w[1] * g + w[2] * b, img.dtype)
+    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
+    ri, bi = (0, 2) if channel_order == "rgb" else (2, 0)
+    unit = abs(sum(w) - 1.0) < 1e-12
+
+    def luma(block: NDArray[np.float64]) -> NDArray:
+        r, g, b = block[..., ri], block[..., 1], block[..., bi]
+        # for unit weights G + wR (R - G) + wB (B - G): the same sum, and gray stays gray
+        y = g + w[0] * (r - g) + w[2] * (b - g) if unit else w[0] * r + w[1] * g + w[2] * b
+        return to_dtype(y, img.dtype)
+
+    if img.ndim < 2:
+        return luma(img.astype(np.float64))
+    rows = img.reshape(-1, img.shape[-2], img.shape[-1])  # (..., W, C) -> (rows, W, C)
+    out = map_rows(rows, luma, img.dtype, shape=rows.shape[:2])
+    return out.reshape(img.shape[:-1])
 
 
 def gray_to_rgb(image: ArrayLike, *, alpha: bool = False) -> NDArray:
