@@ -23,6 +23,8 @@ def map_rows(
     formula: Callable[[NDArray[np.float64]], NDArray],
     dtype: DTypeLike | None = None,
     shape: tuple[int, ...] | None = None,
+    *,
+    raw: bool = False,
 ) -> NDArray:
     """``formula(image.astype(float64)).astype(dtype)``, band by band of rows.
 
@@ -39,12 +41,17 @@ def map_rows(
     shape : tuple of int, optional
         Output shape, with the same rows as `image` (default: the shape of `image`),
         e.g. (H, W) for a formula that reduces the channels.
+    raw : bool, optional
+        Pass the bands in the image's own dtype instead of float64.
     """
     out = np.empty(image.shape if shape is None else shape, image.dtype if dtype is None else dtype)
     per_row = max(1, int(np.prod(image.shape[1:])))
     rows = max(1, BAND_ELEMENTS // per_row)
     scratch = np.empty((min(rows, image.shape[0]), *image.shape[1:]), np.float64)
     for start in range(0, image.shape[0], rows):
+        if raw:
+            out[start : start + rows] = formula(image[start : start + rows])
+            continue
         block = scratch[: min(rows, image.shape[0] - start)]
         np.copyto(block, image[start : start + rows])  # reused buffer: no fresh pages
         out[start : start + rows] = formula(block)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.bands import map_rows
 from cvref._core.dtypes import is_integer
 from cvref._core.validate import check_real
 from cvref.color._common import colour_image, rgb_planes, unit_scale
@@ -81,11 +82,15 @@ def rgb_to_hsv(
     img = colour_image(image, channels=(3,))
     scale = _scale(img, hue_scale)
     top = unit_scale(img.dtype)
-    r, g, b = (p / top for p in rgb_planes(img, channel_order))
-    vmax = np.maximum(np.maximum(r, g), b)
-    delta = vmax - np.minimum(np.minimum(r, g), b)
-    s = np.divide(delta, vmax, out=np.zeros_like(vmax), where=vmax > 0)
-    return _store(_hue(r, g, b, vmax, delta), s, vmax, img, scale)
+
+    def convert(block: NDArray) -> NDArray:
+        r, g, b = (p / top for p in rgb_planes(block, channel_order))
+        vmax = np.maximum(np.maximum(r, g), b)
+        delta = vmax - np.minimum(np.minimum(r, g), b)
+        s = np.divide(delta, vmax, out=np.zeros_like(vmax), where=vmax > 0)
+        return _store(_hue(r, g, b, vmax, delta), s, vmax, img, scale)
+
+    return _banded(img, convert)
 
 
 def rgb_to_hls(
@@ -110,18 +115,30 @@ def rgb_to_hls(
     img = colour_image(image, channels=(3,))
     scale = _scale(img, hue_scale)
     top = unit_scale(img.dtype)
-    r, g, b = (p / top for p in rgb_planes(img, channel_order))
-    vmax = np.maximum(np.maximum(r, g), b)
-    vmin = np.minimum(np.minimum(r, g), b)
-    delta = vmax - vmin
-    light = (vmax + vmin) / 2
-    denom = np.where(light < 0.5, vmax + vmin, 2 - vmax - vmin)
-    s = np.divide(delta, denom, out=np.zeros_like(delta), where=(delta > 0) & (denom > 0))
-    return _store(_hue(r, g, b, vmax, delta), light, s, img, scale)
+
+    def convert(block: NDArray) -> NDArray:
+        r, g, b = (p / top for p in rgb_planes(block, channel_order))
+        vmax = np.maximum(np.maximum(r, g), b)
+        vmin = np.minimum(np.minimum(r, g), b)
+        delta = vmax - vmin
+        light = (vmax + vmin) / 2
+        denom = np.where(light < 0.5, vmax + vmin, 2 - vmax - vmin)
+        s = np.divide(delta, denom, out=np.zeros_like(delta), where=(delta > 0) & (denom > 0))
+        return _store(_hue(r, g, b, vmax, delta), light, s, img, scale)
+
+    return _banded(img, convert)
 
 
-def _unpack(img: NDArray, hue_scale: float) -> tuple[NDArray, NDArray, NDArray]:
-    top = unit_scale(img.dtype)
+def _banded(img: NDArray, convert: object) -> NDArray:
+    """`convert` applied to row bands of `img` (any leading shape; channels last)."""
+    if img.ndim < 3:
+        return convert(img)  # type: ignore[operator]
+    rows = img.reshape(-1, img.shape[-2], 3)
+    return map_rows(rows, convert, img.dtype, raw=True).reshape(img.shape)  # type: ignore[arg-type]
+
+
+def _unpack(img: NDArray, hue_scale: float, dtype: np.dtype) -> tuple[NDArray, NDArray, NDArray]:
+    top = unit_scale(dtype)
     x = img.astype(np.float64)
     return (x[..., 0] / hue_scale * 6.0) % 6.0, x[..., 1] / top, x[..., 2] / top
 
@@ -165,9 +182,14 @@ def hsv_to_rgb(
     array([[[  0,   0, 255]]], dtype=uint8)
     """
     img = colour_image(image, channels=(3,))
-    h6, s, v = _unpack(img, _scale(img, hue_scale))
-    c = v * s
-    return _emit(*_sector(h6, c, v - c), img, channel_order)
+    scale = _scale(img, hue_scale)
+
+    def convert(block: NDArray) -> NDArray:
+        h6, s, v = _unpack(block, scale, img.dtype)
+        c = v * s
+        return _emit(*_sector(h6, c, v - c), img, channel_order)
+
+    return _banded(img, convert)
 
 
 def hls_to_rgb(
@@ -189,9 +211,14 @@ def hls_to_rgb(
     array([[[255,   1,   1]]], dtype=uint8)
     """
     img = colour_image(image, channels=(3,))
-    h6, light, s = _unpack(img, _scale(img, hue_scale))
-    c = (1 - np.abs(2 * light - 1)) * s
-    return _emit(*_sector(h6, c, light - c / 2), img, channel_order)
+    scale = _scale(img, hue_scale)
+
+    def convert(block: NDArray) -> NDArray:
+        h6, light, s = _unpack(block, scale, img.dtype)
+        c = (1 - np.abs(2 * light - 1)) * s
+        return _emit(*_sector(h6, c, light - c / 2), img, channel_order)
+
+    return _banded(img, convert)
 
 
 for _f in (rgb_to_hsv, rgb_to_hls, hsv_to_rgb, hls_to_rgb):
