@@ -18,7 +18,7 @@ def every_colour():
 
 @pytest.mark.parametrize(
     "code",
-    [6, 7, 36, 37, 38, 39, 82, 83, 84, 85],
+    [6, 7, 36, 37, 38, 39, 82, 83, 84, 85, 40, 41, 66, 67, 52, 53],
     ids=[
         "BGR2GRAY",
         "RGB2GRAY",
@@ -30,6 +30,12 @@ def every_colour():
         "RGB2YUV",
         "YUV2BGR",
         "YUV2RGB",
+        "BGR2HSV",
+        "RGB2HSV",
+        "BGR2HSV_FULL",
+        "RGB2HSV_FULL",
+        "BGR2HLS",
+        "RGB2HLS",
     ],
 )
 def test_exact_on_every_colour(every_colour, code):

@@ -21,6 +21,15 @@ memory order and k0, k1, k2 the weights 0.299f, 0.587f, 0.114f in that order:
   ``G = fma(Cr - 0.5, -0.714f, fma(Cb - 0.5, -0.344f, Y))`` (YUV: 2.032f, 1.140f,
   -0.581f, -0.395f).
 
+8-bit RGB -> HSV (and HSV_FULL) uses 12-bit reciprocal tables
+``sdiv[i] = round(255 * 4096 / i)``, ``hdiv[i] = round(hue_range * 4096 / (6 i))``
+with ``S = (d sdiv[V] + 2048) >> 12`` and ``H = (h' hdiv[d] + 2048) >> 12`` (plus
+the hue range if negative); 8-bit RGB -> HLS runs a float32 kernel on
+``x * float32(1/255)``: ``L = (max + min) * 0.5``, ``S = d / (max + min)`` below
+L = 0.5 and ``d / (2 - (max + min))`` above, ``H = fma(h', 60 / d, offset)``,
+halved and rounded. The inverses, 8-bit HLS_FULL (IPP) and float32 HSV/HLS are
+not emulated yet.
+
 Measured on OpenCV 5.1 (AVX-512): every 8-bit colour, and random 16-bit and float
 images of widths 1 to 1001 (contiguous and row-ROI views). The codes' values are
 OpenCV's own.
@@ -40,6 +49,10 @@ from cvref.color._bayer import _sites
 __all__ = [
     "COLOR_BGR2BGRA",
     "COLOR_BGR2GRAY",
+    "COLOR_BGR2HLS",
+    "COLOR_BGR2HLS_FULL",
+    "COLOR_BGR2HSV",
+    "COLOR_BGR2HSV_FULL",
     "COLOR_BGR2RGB",
     "COLOR_BGR2RGBA",
     "COLOR_BGR2YUV",
@@ -54,6 +67,10 @@ __all__ = [
     "COLOR_RGB2BGR",
     "COLOR_RGB2BGRA",
     "COLOR_RGB2GRAY",
+    "COLOR_RGB2HLS",
+    "COLOR_RGB2HLS_FULL",
+    "COLOR_RGB2HSV",
+    "COLOR_RGB2HSV_FULL",
     "COLOR_RGB2RGBA",
     "COLOR_RGB2YUV",
     "COLOR_RGBA2BGR",
@@ -106,6 +123,20 @@ COLOR_BayerBG2GRAY, COLOR_BayerGB2GRAY, COLOR_BayerRG2GRAY, COLOR_BayerGR2GRAY =
 _BAYER_SENSOR = {46: "RGGB", 47: "GRBG", 48: "BGGR", 49: "GBRG"}
 _BAYER_BGRA = {139: 46, 140: 47, 141: 48, 142: 49}
 _BAYER_GRAY = {86: 46, 87: 47, 88: 48, 89: 49}
+
+COLOR_BGR2HSV, COLOR_RGB2HSV, COLOR_BGR2HLS, COLOR_RGB2HLS = 40, 41, 52, 53
+COLOR_BGR2HSV_FULL, COLOR_RGB2HSV_FULL, COLOR_BGR2HLS_FULL, COLOR_RGB2HLS_FULL = 66, 67, 68, 69
+# code -> (model, BGR source, 8-bit hue range)
+_HEXCONE = {
+    40: ("hsv", True, 180),
+    41: ("hsv", False, 180),
+    66: ("hsv", True, 256),
+    67: ("hsv", False, 256),
+    52: ("hls", True, 180),
+    53: ("hls", False, 180),
+    68: ("hls", True, 256),
+    69: ("hls", False, 256),
+}
 
 # code -> (source channels, whether the source is BGR-ordered)
 _TO_GRAY = {6: (3, True), 7: (3, False), 10: (4, True), 11: (4, False)}
@@ -295,6 +326,27 @@ def cvtColor(
         b = y + _descale(db * to_b, 14)
         planes = (b, g, r) if bgr else (r, g, b)
         return _into(dst, _sat(np.stack(planes, axis=-1), img.dtype))
+    if code in _HEXCONE:
+        model, bgr, hue_range = _HEXCONE[code]
+        _channels(img, 3, code)
+        if img.dtype == np.uint16 or img.dtype == np.float64:
+            raise TypeError(f"cvtColor code {code} takes uint8 or float32, got {img.dtype}")
+        if img.dtype == np.float32:
+            raise NotImplementedError(
+                "float32 HSV/HLS is not emulated yet: OpenCV's float kernels differ from the "
+                "8-bit path's float32 model by 1 ulp on some rows (measured)"
+            )
+        if img.dtype == np.uint8 and model == "hsv":
+            return _into(dst, _hsv8(img, bgr, hue_range))
+        if img.dtype == np.uint8 and hue_range == 256:
+            raise NotImplementedError(
+                "8-bit HLS_FULL runs through IPP in OpenCV, whose rounding is not emulated"
+            )
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            # 8-bit HLS: the float32 kernel on x * (1/255), hue halved, rounded
+            h, light, s = _hexcone32(img.astype(np.float32) * np.float32(1 / 255), bgr, True)
+        out = np.stack([h * np.float32(0.5), light * np.float32(255), s * np.float32(255)], -1)
+        return _into(dst, _sat(np.rint(out).astype(np.int64), img.dtype))
     if code in _BAYER_SENSOR or code in _BAYER_BGRA or code in _BAYER_GRAY:
         _channels(img, 1, code)
         if img.dtype.kind == "f":
@@ -311,6 +363,42 @@ def cvtColor(
             bgr = np.concatenate([bgr, alpha], axis=-1)
         return _into(dst, bgr)
     raise NotImplementedError(f"cvtColor code {code} is not emulated yet")
+
+
+def _hsv8(img: NDArray, bgr: bool, hue_range: int) -> NDArray:
+    """OpenCV's 8-bit RGB -> HSV: 12-bit reciprocal tables, rounding half up."""
+    c = img.astype(np.int64)
+    r, g, b = (c[..., 2], c[..., 1], c[..., 0]) if bgr else (c[..., 0], c[..., 1], c[..., 2])
+    v = np.maximum(np.maximum(r, g), b)
+    d = v - np.minimum(np.minimum(r, g), b)
+    i = np.arange(1, 256)
+    sdiv = np.concatenate([[0], np.rint(255 * 4096 / i)]).astype(np.int64)
+    hdiv = np.concatenate([[0], np.rint(hue_range * 4096 / (6 * i))]).astype(np.int64)
+    s = (d * sdiv[v] + 2048) >> 12
+    pre = np.where(v == r, g - b, np.where(v == g, b - r + 2 * d, r - g + 4 * d))
+    h = (pre * hdiv[d] + 2048) >> 12
+    h = np.where(h < 0, h + hue_range, h)
+    return _sat(np.stack([h, s, v], axis=-1), img.dtype)
+
+
+def _hexcone32(x: NDArray, bgr: bool, hls: bool) -> tuple[NDArray, NDArray, NDArray]:
+    """OpenCV's float32 RGB -> HSV (H, S, V) or HLS (H, L, S); hue in degrees."""
+    f = np.float32
+    eps = f(np.finfo(np.float32).eps)
+    r, g, b = (x[..., 2], x[..., 1], x[..., 0]) if bgr else (x[..., 0], x[..., 1], x[..., 2])
+    v = np.maximum(np.maximum(r, g), b)
+    vmin = np.minimum(np.minimum(r, g), b)
+    d = v - vmin
+    pre = np.where(v == r, g - b, np.where(v == g, b - r, r - g))
+    off = np.where(v == r, np.where(g < b, f(360), f(0)), np.where(v == g, f(120), f(240)))
+    if not hls:  # S = d / (|V| + FLT_EPSILON), H = fma(pre, 60 / (d + FLT_EPSILON), off)
+        h = fma32(pre, f(60) / (d + eps), off.astype(np.float32))
+        return h, d / (np.abs(v) + eps), v
+    light = (v + vmin) * f(0.5)
+    s = np.where(light < f(0.5), d / (v + vmin), d / (f(2) - (v + vmin))).astype(np.float32)
+    h = fma32(pre, f(60) / d, off.astype(np.float32))
+    chroma = d > eps
+    return np.where(chroma, h, f(0)), light, np.where(chroma, s, f(0))
 
 
 def _bayer_neighbours(raw: NDArray) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray, NDArray]:

@@ -40,6 +40,7 @@ _CODES: dict[int, tuple[int, tuple[str, ...]]] = {
         code: (1, ("uint8", "uint16"))
         for code in (46, 47, 48, 49, 139, 140, 141, 142, 86, 87, 88, 89)
     },
+    **{code: (3, ("uint8",)) for code in (40, 41, 66, 67, 52, 53)},  # HSV, HSV_FULL, HLS
 }
 
 
