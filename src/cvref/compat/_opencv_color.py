@@ -343,8 +343,14 @@ def cvtColor(
                 "8-bit HLS_FULL runs through IPP in OpenCV, whose rounding is not emulated"
             )
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-            # 8-bit HLS: the float32 kernel on x * (1/255), hue halved, rounded
-            h, light, s = _hexcone32(img.astype(np.float32) * np.float32(1 / 255), bgr, True)
+            # 8-bit HLS: the float32 kernel on x * (1/255), hue halved, rounded; columns
+            # from 16 * (W // 16) on take the scalar tail kernel
+            x = img.astype(np.float32) * np.float32(1 / 255)
+            h, light, s = _hexcone32(x, bgr, True)
+            tail = 16 * (img.shape[1] // 16)
+            if tail < img.shape[1]:
+                th, tl, ts = _hexcone32(x[:, tail:], bgr, True, scalar=True)
+                h[:, tail:], light[:, tail:], s[:, tail:] = th, tl, ts
         out = np.stack([h * np.float32(0.5), light * np.float32(255), s * np.float32(255)], -1)
         return _into(dst, _sat(np.rint(out).astype(np.int64), img.dtype))
     if code in _BAYER_SENSOR or code in _BAYER_BGRA or code in _BAYER_GRAY:
@@ -381,8 +387,15 @@ def _hsv8(img: NDArray, bgr: bool, hue_range: int) -> NDArray:
     return _sat(np.stack([h, s, v], axis=-1), img.dtype)
 
 
-def _hexcone32(x: NDArray, bgr: bool, hls: bool) -> tuple[NDArray, NDArray, NDArray]:
-    """OpenCV's float32 RGB -> HSV (H, S, V) or HLS (H, L, S); hue in degrees."""
+def _hexcone32(
+    x: NDArray, bgr: bool, hls: bool, scalar: bool = False
+) -> tuple[NDArray, NDArray, NDArray]:
+    """OpenCV's float32 RGB -> HSV (H, S, V) or HLS (H, L, S); hue in degrees.
+
+    `scalar` selects the per-row tail kernel: the hue offset of 360 is a separate
+    addition for negative hues, and the upper HLS saturation divides by
+    ``(2 - max) - min`` instead of ``2 - (max + min)``.
+    """
     f = np.float32
     eps = f(np.finfo(np.float32).eps)
     r, g, b = (x[..., 2], x[..., 1], x[..., 0]) if bgr else (x[..., 0], x[..., 1], x[..., 2])
@@ -395,8 +408,13 @@ def _hexcone32(x: NDArray, bgr: bool, hls: bool) -> tuple[NDArray, NDArray, NDAr
         h = fma32(pre, f(60) / (d + eps), off.astype(np.float32))
         return h, d / (np.abs(v) + eps), v
     light = (v + vmin) * f(0.5)
-    s = np.where(light < f(0.5), d / (v + vmin), d / (f(2) - (v + vmin))).astype(np.float32)
-    h = fma32(pre, f(60) / d, off.astype(np.float32))
+    upper = d / ((f(2) - v) - vmin) if scalar else d / (f(2) - (v + vmin))
+    s = np.where(light < f(0.5), d / (v + vmin), upper).astype(np.float32)
+    if scalar:
+        h = fma32(pre, f(60) / d, np.where(v == r, f(0), off).astype(np.float32))
+        h = np.where(h < 0, h + f(360), h).astype(np.float32)
+    else:
+        h = fma32(pre, f(60) / d, off.astype(np.float32))
     chroma = d > eps
     return np.where(chroma, h, f(0)), light, np.where(chroma, s, f(0))
 
