@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.validate import check_choice
-from cvref.color._common import colour_image, unit_scale
+from cvref.color._common import colour_image, float_type, unit_scale
 from cvref.color._transfer import linear_to_srgb, srgb_to_linear
 
 __all__ = [
@@ -63,7 +63,7 @@ def _apply(matrix: NDArray, v: NDArray) -> NDArray:
 
 
 def _float_of(img: NDArray) -> tuple[NDArray[np.float64], np.dtype]:
-    out_type = img.dtype if img.dtype.kind == "f" else np.dtype(np.float64)
+    out_type = float_type(img.dtype)
     return img.astype(np.float64) / unit_scale(img.dtype), out_type
 
 
@@ -128,7 +128,7 @@ def xyz_to_rgb(
     [1.0, 1.0, 1.0]
     """
     v = colour_image(xyz, "xyz", channels=(3,))
-    out_type = v.dtype if v.dtype.kind == "f" else np.dtype(np.float64)
+    out_type = float_type(v.dtype)
     rgb = _apply(np.linalg.inv(srgb_matrix()), v.astype(np.float64))
     if transfer is not None:
         check_choice(transfer, "transfer", ("srgb",))
@@ -176,7 +176,7 @@ def xyz_to_lab(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     [100.0, 0.0, -0.0]
     """
     v = colour_image(xyz, "xyz", channels=(3,))
-    out_type = v.dtype if v.dtype.kind == "f" else np.dtype(np.float64)
+    out_type = float_type(v.dtype)
     t = v.astype(np.float64) / white_xyz(white)
     fx, fy, fz = (_f(t[..., i]) for i in range(3))
     return np.stack([116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)], axis=-1).astype(out_type)
@@ -204,7 +204,7 @@ def lab_to_xyz(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     fx = fy + v[..., 1] / 500
     fz = fy - v[..., 2] / 200
     out = np.stack([_f_inv(fx), _f_inv(fy), _f_inv(fz)], axis=-1) * white_xyz(white)
-    return out.astype(np.asarray(lab).dtype if np.asarray(lab).dtype.kind == "f" else np.float64)
+    return out.astype(float_type(np.asarray(lab).dtype))
 
 
 def _uv(xyz: NDArray) -> tuple[NDArray, NDArray]:
@@ -234,7 +234,7 @@ def xyz_to_luv(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     [100.0, 0.0, 0.0]
     """
     v = colour_image(xyz, "xyz", channels=(3,))
-    out_type = v.dtype if v.dtype.kind == "f" else np.dtype(np.float64)
+    out_type = float_type(v.dtype)
     x = v.astype(np.float64)
     wn = white_xyz(white)
     un, vn = _uv(wn)
@@ -273,7 +273,7 @@ def luv_to_xyz(luv: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     z = y * (12 - 3 * up - 20 * vp) / (4 * vp)
     out = np.stack([x, y, z], axis=-1)
     out[lum == 0] = 0.0
-    return out.astype(src.dtype if src.dtype.kind == "f" else np.float64)
+    return out.astype(float_type(src.dtype))
 
 
 def rgb_to_lab(image: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:

@@ -37,6 +37,11 @@ def unit_scale(dtype: np.dtype) -> float:
     return float(dtype_max(dtype))
 
 
+def float_type(dtype: np.dtype) -> np.dtype:
+    """The float dtype a conversion returns: float dtypes stay, integers give float64."""
+    return dtype if dtype.kind == "f" else np.dtype(np.float64)
+
+
 def to_dtype(values: NDArray, dtype: np.dtype) -> NDArray:
     """Round half to even and saturate for integers; cast for floats."""
     return saturate(values, dtype) if is_integer(dtype) else values.astype(dtype)

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref.color._common import float_type
+
 __all__ = ["linear_to_srgb", "srgb_to_linear"]
 
 
@@ -40,7 +42,7 @@ def srgb_to_linear(values: ArrayLike) -> NDArray[np.floating]:
     0.214041
     """
     v = np.asarray(values)
-    ft = v.dtype if v.dtype.kind == "f" else np.dtype(np.float64)
+    ft = float_type(v.dtype)
     x = v.astype(np.float64)
     with np.errstate(invalid="ignore"):
         out = np.where(x <= 0.04045, x / 12.92, ((np.maximum(x, 0.04045) + 0.055) / 1.055) ** 2.4)
@@ -67,7 +69,7 @@ def linear_to_srgb(values: ArrayLike) -> NDArray[np.floating]:
     0.5
     """
     v = np.asarray(values)
-    ft = v.dtype if v.dtype.kind == "f" else np.dtype(np.float64)
+    ft = float_type(v.dtype)
     x = v.astype(np.float64)
     out = np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.maximum(x, 0.0031308) ** (1 / 2.4) - 0.055)
     return out.astype(ft)
