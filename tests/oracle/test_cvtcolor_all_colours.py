@@ -1,4 +1,4 @@
-"""cvtColor's 8-bit gray, YCrCb and YUV codes against OpenCV on all 2^24 colours."""
+"""cvtColor's 8-bit gray, YCrCb, YUV, HSV and HLS codes against OpenCV on all 2^24 colours."""
 
 from __future__ import annotations
 
@@ -44,6 +44,42 @@ def test_exact_on_every_colour(every_colour, code):
     assert got.dtype == want.dtype
     assert got.shape == want.shape
     assert np.array_equal(got, want), f"{int(np.count_nonzero(got != want))} values differ"
+
+
+# (code, IPP on, number of the 2^24 inputs allowed to differ by one level). OpenCV runs
+# the 8-bit *_FULL HLS codes and HSV2*_FULL through IPP when IPP is on; cvref's models of
+# those kernels are approximate (counts measured, see the oracle notes on HSV/HLS).
+HEXCONE = [
+    (54, True, 0),
+    (55, True, 0),
+    (60, True, 0),
+    (61, True, 0),
+    (68, False, 0),
+    (69, False, 0),
+    (70, False, 0),
+    (71, False, 0),
+    (72, False, 0),
+    (73, False, 0),
+    (69, True, 1398),
+    (71, True, 89),
+    (73, True, 21),
+]
+
+
+@pytest.mark.parametrize(("code", "ipp", "allowed"), HEXCONE)
+def test_hsv_hls_on_every_input(every_colour, code, ipp, allowed):
+    """Inverses take every byte triple, hues past 180 included (they wrap round)."""
+    cv2.ipp.setUseIPP(ipp)
+    try:
+        want = cv2.cvtColor(every_colour, code)
+    finally:
+        cv2.ipp.setUseIPP(True)
+    got = cvc.cvtColor(every_colour, code, ipp=ipp)
+    assert got.dtype == want.dtype
+    assert got.shape == want.shape
+    diff = np.abs(got.astype(np.int16) - want)
+    assert diff.max() <= (1 if allowed else 0)
+    assert np.count_nonzero(diff.any(axis=-1)) <= allowed
 
 
 def test_round_trip_through_opencv_ycrcb_loses_at_most_one_level(every_colour):

@@ -1,4 +1,4 @@
-"""``cv2.cvtColor`` for the channel-order, gray, YCrCb and YUV codes.
+"""``cv2.cvtColor``: the channel-order, gray, YCrCb, YUV and Bayer codes, and the dispatch.
 
 Integer paths (8U and 16U) are OpenCV's fixed point: gray
 ``(R 9798 + G 19235 + B 3735 + 2**14) >> 15`` (weights 0.299, 0.587, 0.114 in 15
@@ -21,14 +21,9 @@ memory order and k0, k1, k2 the weights 0.299f, 0.587f, 0.114f in that order:
   ``G = fma(Cr - 0.5, -0.714f, fma(Cb - 0.5, -0.344f, Y))`` (YUV: 2.032f, 1.140f,
   -0.581f, -0.395f).
 
-8-bit RGB -> HSV (and HSV_FULL) uses 12-bit reciprocal tables
-``sdiv[i] = round(255 * 4096 / i)``, ``hdiv[i] = round(hue_range * 4096 / (6 i))``
-with ``S = (d sdiv[V] + 2048) >> 12`` and ``H = (h' hdiv[d] + 2048) >> 12`` (plus
-the hue range if negative); 8-bit RGB -> HLS runs a float32 kernel on
-``x * float32(1/255)``: ``L = (max + min) * 0.5``, ``S = d / (max + min)`` below
-L = 0.5 and ``d / (2 - (max + min))`` above, ``H = fma(h', 60 / d, offset)``,
-halved and rounded. The inverses, 8-bit HLS_FULL (IPP) and float32 HSV/HLS are
-not emulated yet.
+HSV and HLS, forward and inverse, 8-bit and float32, are in ``_opencv_hsv`` (its
+docstring states the column rules); Lab, Luv and XYZ in ``_opencv_lab`` and
+``_opencv_luv``.
 
 Measured on OpenCV 5.1 (AVX-512): every 8-bit colour, and random 16-bit and float
 images of widths 1 to 1001 (contiguous and row-ROI views). The codes' values are
@@ -45,6 +40,7 @@ from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32
 from cvref._core.validate import check_array
 from cvref.color._bayer import _sites
+from cvref.compat._opencv_hsv import FORWARD, INVERSE, cvt_hexcone
 
 __all__ = [
     "COLOR_BGR2BGRA",
@@ -64,6 +60,14 @@ __all__ = [
     "COLOR_GRAY2BGRA",
     "COLOR_GRAY2RGB",
     "COLOR_GRAY2RGBA",
+    "COLOR_HLS2BGR",
+    "COLOR_HLS2BGR_FULL",
+    "COLOR_HLS2RGB",
+    "COLOR_HLS2RGB_FULL",
+    "COLOR_HSV2BGR",
+    "COLOR_HSV2BGR_FULL",
+    "COLOR_HSV2RGB",
+    "COLOR_HSV2RGB_FULL",
     "COLOR_RGB2BGR",
     "COLOR_RGB2BGRA",
     "COLOR_RGB2GRAY",
@@ -126,17 +130,8 @@ _BAYER_GRAY = {86: 46, 87: 47, 88: 48, 89: 49}
 
 COLOR_BGR2HSV, COLOR_RGB2HSV, COLOR_BGR2HLS, COLOR_RGB2HLS = 40, 41, 52, 53
 COLOR_BGR2HSV_FULL, COLOR_RGB2HSV_FULL, COLOR_BGR2HLS_FULL, COLOR_RGB2HLS_FULL = 66, 67, 68, 69
-# code -> (model, BGR source, 8-bit hue range)
-_HEXCONE = {
-    40: ("hsv", True, 180),
-    41: ("hsv", False, 180),
-    66: ("hsv", True, 256),
-    67: ("hsv", False, 256),
-    52: ("hls", True, 180),
-    53: ("hls", False, 180),
-    68: ("hls", True, 256),
-    69: ("hls", False, 256),
-}
+COLOR_HSV2BGR, COLOR_HSV2RGB, COLOR_HLS2BGR, COLOR_HLS2RGB = 54, 55, 60, 61
+COLOR_HSV2BGR_FULL, COLOR_HSV2RGB_FULL, COLOR_HLS2BGR_FULL, COLOR_HLS2RGB_FULL = 70, 71, 72, 73
 
 # code -> (source channels, whether the source is BGR-ordered)
 _TO_GRAY = {6: (3, True), 7: (3, False), 10: (4, True), 11: (4, False)}
@@ -236,7 +231,7 @@ def cvtColor(
     *,
     ipp: bool = True,
 ) -> NDArray:
-    """``cv2.cvtColor`` for channel swaps, gray, YCrCb and YUV (8-bit so far).
+    """``cv2.cvtColor``, bit-exact with OpenCV's own kernels.
 
     Parameters
     ----------
@@ -250,7 +245,9 @@ def cvtColor(
         Accepted for compatibility; the channel count follows from `code`.
     ipp : bool, optional
         Emulate OpenCV with Intel IPP enabled (its default, ``cv2.ipp.useIPP()``) or
-        disabled; it matters only for float32 gray. Not an OpenCV argument.
+        disabled; it matters for float32 gray and for the 8-bit HLS_FULL and HSV/HLS
+        FULL inverses, which IPP computes (cvref approximates those within one level).
+        Not an OpenCV argument.
 
     Returns
     -------
@@ -326,33 +323,8 @@ def cvtColor(
         b = y + _descale(db * to_b, 14)
         planes = (b, g, r) if bgr else (r, g, b)
         return _into(dst, _sat(np.stack(planes, axis=-1), img.dtype))
-    if code in _HEXCONE:
-        model, bgr, hue_range = _HEXCONE[code]
-        _channels(img, 3, code)
-        if img.dtype == np.uint16 or img.dtype == np.float64:
-            raise TypeError(f"cvtColor code {code} takes uint8 or float32, got {img.dtype}")
-        if img.dtype == np.float32:
-            raise NotImplementedError(
-                "float32 HSV/HLS is not emulated yet: OpenCV's float kernels differ from the "
-                "8-bit path's float32 model by 1 ulp on some rows (measured)"
-            )
-        if img.dtype == np.uint8 and model == "hsv":
-            return _into(dst, _hsv8(img, bgr, hue_range))
-        if img.dtype == np.uint8 and hue_range == 256:
-            raise NotImplementedError(
-                "8-bit HLS_FULL runs through IPP in OpenCV, whose rounding is not emulated"
-            )
-        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-            # 8-bit HLS: the float32 kernel on x * (1/255), hue halved, rounded; columns
-            # from 16 * (W // 16) on take the scalar tail kernel
-            x = img.astype(np.float32) * np.float32(1 / 255)
-            h, light, s = _hexcone32(x, bgr, True)
-            tail = 16 * (img.shape[1] // 16)
-            if tail < img.shape[1]:
-                th, tl, ts = _hexcone32(x[:, tail:], bgr, True, scalar=True)
-                h[:, tail:], light[:, tail:], s[:, tail:] = th, tl, ts
-        out = np.stack([h * np.float32(0.5), light * np.float32(255), s * np.float32(255)], -1)
-        return _into(dst, _sat(np.rint(out).astype(np.int64), img.dtype))
+    if code in FORWARD or code in INVERSE:
+        return _into(dst, cvt_hexcone(img, code, int(dstCn), ipp))
     if code in _BAYER_SENSOR or code in _BAYER_BGRA or code in _BAYER_GRAY:
         _channels(img, 1, code)
         if img.dtype.kind == "f":
@@ -369,54 +341,6 @@ def cvtColor(
             bgr = np.concatenate([bgr, alpha], axis=-1)
         return _into(dst, bgr)
     raise NotImplementedError(f"cvtColor code {code} is not emulated yet")
-
-
-def _hsv8(img: NDArray, bgr: bool, hue_range: int) -> NDArray:
-    """OpenCV's 8-bit RGB -> HSV: 12-bit reciprocal tables, rounding half up."""
-    c = img.astype(np.int64)
-    r, g, b = (c[..., 2], c[..., 1], c[..., 0]) if bgr else (c[..., 0], c[..., 1], c[..., 2])
-    v = np.maximum(np.maximum(r, g), b)
-    d = v - np.minimum(np.minimum(r, g), b)
-    i = np.arange(1, 256)
-    sdiv = np.concatenate([[0], np.rint(255 * 4096 / i)]).astype(np.int64)
-    hdiv = np.concatenate([[0], np.rint(hue_range * 4096 / (6 * i))]).astype(np.int64)
-    s = (d * sdiv[v] + 2048) >> 12
-    pre = np.where(v == r, g - b, np.where(v == g, b - r + 2 * d, r - g + 4 * d))
-    h = (pre * hdiv[d] + 2048) >> 12
-    h = np.where(h < 0, h + hue_range, h)
-    return _sat(np.stack([h, s, v], axis=-1), img.dtype)
-
-
-def _hexcone32(
-    x: NDArray, bgr: bool, hls: bool, scalar: bool = False
-) -> tuple[NDArray, NDArray, NDArray]:
-    """OpenCV's float32 RGB -> HSV (H, S, V) or HLS (H, L, S); hue in degrees.
-
-    `scalar` selects the per-row tail kernel: the hue offset of 360 is a separate
-    addition for negative hues, and the upper HLS saturation divides by
-    ``(2 - max) - min`` instead of ``2 - (max + min)``.
-    """
-    f = np.float32
-    eps = f(np.finfo(np.float32).eps)
-    r, g, b = (x[..., 2], x[..., 1], x[..., 0]) if bgr else (x[..., 0], x[..., 1], x[..., 2])
-    v = np.maximum(np.maximum(r, g), b)
-    vmin = np.minimum(np.minimum(r, g), b)
-    d = v - vmin
-    pre = np.where(v == r, g - b, np.where(v == g, b - r, r - g))
-    off = np.where(v == r, np.where(g < b, f(360), f(0)), np.where(v == g, f(120), f(240)))
-    if not hls:  # S = d / (|V| + FLT_EPSILON), H = fma(pre, 60 / (d + FLT_EPSILON), off)
-        h = fma32(pre, f(60) / (d + eps), off.astype(np.float32))
-        return h, d / (np.abs(v) + eps), v
-    light = (v + vmin) * f(0.5)
-    upper = d / ((f(2) - v) - vmin) if scalar else d / (f(2) - (v + vmin))
-    s = np.where(light < f(0.5), d / (v + vmin), upper).astype(np.float32)
-    if scalar:
-        h = fma32(pre, f(60) / d, np.where(v == r, f(0), off).astype(np.float32))
-        h = np.where(h < 0, h + f(360), h).astype(np.float32)
-    else:
-        h = fma32(pre, f(60) / d, off.astype(np.float32))
-    chroma = d > eps
-    return np.where(chroma, h, f(0)), light, np.where(chroma, s, f(0))
 
 
 def _bayer_neighbours(raw: NDArray) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray, NDArray]:

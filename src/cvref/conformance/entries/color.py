@@ -40,16 +40,48 @@ _CODES: dict[int, tuple[int, tuple[str, ...]]] = {
         code: (1, ("uint8", "uint16"))
         for code in (46, 47, 48, 49, 139, 140, 141, 142, 86, 87, 88, 89)
     },
-    **{code: (3, ("uint8",)) for code in (40, 41, 66, 67, 52, 53)},  # HSV, HSV_FULL, HLS
 }
+# HSV and HLS: forward codes take 3 or 4 channels, inverses 3 (and dstCn 0, 3 or 4)
+_HEXCONE_FORWARD = (40, 41, 66, 67, 52, 53, 68, 69)
+_HEXCONE_INVERSE = (54, 55, 70, 71, 60, 61, 72, 73)
+# 8-bit codes that IPP computes when it is on (OpenCV's default): not bit-exact
+_IPP_HEXCONE = (68, 69, 70, 71, 72, 73)
 
 
 @st.composite
-def _cvtcolor_cases(draw: st.DrawFn) -> Case:
-    code = draw(st.sampled_from(sorted(_CODES)))
-    channels, dtypes = _CODES[code]
-    img = draw(images(dtypes=dtypes, channels=(channels,), overrange=True, nonfinite=True))
-    return Case((img, code))
+def _cvtcolor_cases(draw: st.DrawFn, paths: str = "default") -> Case:
+    """A cvtColor call.
+
+    `paths` is "default" (OpenCV's own kernels with IPP on: the 8-bit codes IPP takes
+    are left out), "all" (for IPP off) or "ipp" (only the 8-bit codes IPP takes).
+    """
+    codes = sorted(_CODES) + list(_HEXCONE_FORWARD + _HEXCONE_INVERSE)
+    code = draw(st.sampled_from(_IPP_HEXCONE if paths == "ipp" else codes))
+    if code in _CODES:
+        channels, dtypes = _CODES[code]
+        img = draw(images(dtypes=dtypes, channels=(channels,), overrange=True, nonfinite=True))
+        return Case((img, code))
+    dtypes: tuple[str, ...] = ("uint8", "float32")
+    if paths == "ipp":
+        dtypes = ("uint8",)
+    elif paths == "default" and code in _IPP_HEXCONE:
+        dtypes = ("float32",)
+    if code in _HEXCONE_FORWARD:
+        img = draw(images(dtypes=dtypes, channels=(3, 4), overrange=True))
+        return Case((img, code))
+    img = draw(images(dtypes=dtypes, channels=(3,), overrange=True))
+    if img.dtype == np.float32:  # hue in degrees, over several turns and negative
+        img = img * np.array([720, 1, 1], np.float32) + np.array([-180, 0, 0], np.float32)
+    elif code < 70:  # 8-bit hue below 180
+        img = img.copy()
+        img[..., 0] %= 180
+    return Case((img, code), {"dstCn": draw(st.sampled_from([0, 3, 4]))})
+
+
+def _cvt_no_ipp(image: np.ndarray, code: int, **kwargs: Any) -> np.ndarray:
+    from cvref.compat import opencv
+
+    return opencv.cvtColor(image, code, ipp=False, **kwargs)
 
 
 def _rgb(dtypes: tuple[str, ...]) -> Any:
@@ -81,12 +113,27 @@ register(
     Entry(
         "cvtColor",
         "opencv",
-        lambda i, c: _cvt_no_ipp(i, c),
+        _cvt_no_ipp,
         "cv2.cvtColor",
-        lambda: _cvtcolor_cases(),
+        lambda: _cvtcolor_cases("all"),
         variant="opencv-ipp-off",
         ipp=False,
         reason="",
+    ),
+    Entry(
+        "cvtColor",
+        "opencv",
+        CV + "cvtColor",
+        "cv2.cvtColor",
+        lambda: _cvtcolor_cases("ipp"),
+        variant="opencv-ipp-full",
+        tier=Lsb(1, 0.002),
+        reason="with IPP on, OpenCV hands 8-bit RGB->HLS_FULL, HSV_FULL->RGB and HLS_FULL->RGB "
+        "to IPP, whose rounding is not public. cvref: HLS_FULL lightness and saturation are "
+        "exact, its hue is off by one on 0.0083% of the 2^24 colours; HSV_FULL->RGB rounds "
+        "(89 of 2^24 inputs differ by one); HLS_FULL->RGB rounds in the first 8 (W // 8) "
+        "columns and truncates after, where IPP truncates about 99.4% of the time. Measured over "
+        "400 cases: 7.7e-5 of values differ, by one",
     ),
     Entry(
         "rgb_to_gray",
@@ -136,12 +183,6 @@ register(
         "(measured 2.2e-16)",
     ),
 )
-
-
-def _cvt_no_ipp(image: np.ndarray, code: int) -> np.ndarray:
-    from cvref.compat import opencv
-
-    return opencv.cvtColor(image, code, ipp=False)
 
 
 def _cv2() -> Any:
