@@ -8,8 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.validate import check_choice
-from cvref.color._common import colour_image, float_type, unit_scale
-from cvref.color._transfer import linear_to_srgb, srgb_to_linear
+from cvref.color._common import colour_image, float_type, pixel_bands, unit_scale
 
 __all__ = [
     "WHITES",
@@ -51,20 +50,64 @@ def srgb_matrix() -> NDArray[np.float64]:
     return columns * scale
 
 
-def _apply(matrix: NDArray, v: NDArray) -> NDArray:
-    # plane-wise multiply-adds: a (3 x 3) per pixel product, no threaded BLAS
-    return np.stack(
-        [
-            matrix[i, 0] * v[..., 0] + matrix[i, 1] * v[..., 1] + matrix[i, 2] * v[..., 2]
-            for i in range(3)
-        ],
-        axis=-1,
-    )
+@cache
+def _inverse_srgb_matrix() -> NDArray[np.float64]:
+    return np.linalg.inv(srgb_matrix())
 
 
-def _float_of(img: NDArray) -> tuple[NDArray[np.float64], np.dtype]:
-    out_type = float_type(img.dtype)
-    return img.astype(np.float64) / unit_scale(img.dtype), out_type
+def _order(channel_order: str) -> tuple[int, int, int]:
+    """Memory channel of R, G and B."""
+    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
+    return (0, 1, 2) if channel_order == "rgb" else (2, 1, 0)
+
+
+def _row(matrix: NDArray, i: int, planes: list[NDArray]) -> NDArray:
+    """Row `i` of a 3 x 3 product, plane-wise (no threaded BLAS on tiny products)."""
+    return matrix[i, 0] * planes[0] + matrix[i, 1] * planes[1] + matrix[i, 2] * planes[2]
+
+
+@cache
+def _decode_table(dtype: np.dtype) -> NDArray[np.float64]:
+    """Linear value of every code of an integer dtype (the same formula, tabulated)."""
+    top = unit_scale(dtype)
+    return _decode(np.arange(int(top) + 1) / top)
+
+
+def _linear_planes(
+    block: NDArray, dtype: np.dtype, decode: bool, order: tuple[int, int, int]
+) -> list[NDArray]:
+    """(R, G, B) float64 planes of a block, scaled to [0, 1] and decoded if asked."""
+    if dtype.kind != "f":
+        if decode:
+            return [_decode_table(dtype).take(block[:, j]) for j in order]
+        return [np.divide(block[:, j], unit_scale(dtype)) for j in order]
+    planes = [block[:, j].astype(np.float64) for j in order]
+    return [_decode(p) for p in planes] if decode else planes
+
+
+def _decode(x: NDArray) -> NDArray:
+    """sRGB decoding of a float64 array, in place (`srgb_to_linear`'s formula)."""
+    low = x <= 0.04045
+    linear = x / 12.92
+    np.maximum(x, 0.04045, out=x)
+    x += 0.055
+    x /= 1.055
+    with np.errstate(invalid="ignore"):
+        np.power(x, 2.4, out=x)
+    np.copyto(x, linear, where=low)
+    return x
+
+
+def _encode(x: NDArray) -> NDArray:
+    """sRGB encoding of a float64 array, in place (`linear_to_srgb`'s formula)."""
+    low = x <= 0.0031308
+    linear = 12.92 * x
+    np.maximum(x, 0.0031308, out=x)
+    np.power(x, 1 / 2.4, out=x)
+    x *= 1.055
+    x -= 0.055
+    np.copyto(x, linear, where=low)
+    return x
 
 
 def rgb_to_xyz(
@@ -97,14 +140,18 @@ def rgb_to_xyz(
     [0.950456, 1.0, 1.089058]
     """
     img = colour_image(image, channels=(3,))
-    x, out_type = _float_of(img)
-    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
-    if channel_order == "bgr":
-        x = x[..., ::-1]
+    order = _order(channel_order)
     if transfer is not None:
         check_choice(transfer, "transfer", ("srgb",))
-        x = srgb_to_linear(x)
-    return _apply(srgb_matrix(), x).astype(out_type)
+    out_type = float_type(img.dtype)
+    matrix = srgb_matrix()
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        planes = _linear_planes(block, img.dtype, transfer is not None, order)
+        for i in range(3):
+            out[:, i] = _row(matrix, i, planes)
+
+    return pixel_bands(img, kernel, out_type)
 
 
 def xyz_to_rgb(
@@ -128,21 +175,68 @@ def xyz_to_rgb(
     [1.0, 1.0, 1.0]
     """
     v = colour_image(xyz, "xyz", channels=(3,))
-    out_type = float_type(v.dtype)
-    rgb = _apply(np.linalg.inv(srgb_matrix()), v.astype(np.float64))
     if transfer is not None:
         check_choice(transfer, "transfer", ("srgb",))
-        rgb = linear_to_srgb(rgb)
-    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
-    return (rgb if channel_order == "rgb" else rgb[..., ::-1]).astype(out_type)
+    order = _order(channel_order)
+    inverse = _inverse_srgb_matrix()
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        planes = [block[:, i].astype(np.float64) for i in range(3)]
+        for i, j in enumerate(order):
+            rgb = _row(inverse, j, planes)
+            out[:, i] = _encode(rgb) if transfer is not None else rgb
+
+    return pixel_bands(v, kernel, float_type(v.dtype))
 
 
 def _f(t: NDArray) -> NDArray:
-    return np.where(t > _EPSILON, np.cbrt(t), (_KAPPA * t + 16) / 116)
+    """The CIE f of a float64 array, in place: cbrt above epsilon, linear below."""
+    t = np.asarray(t, dtype=np.float64)
+    low = np.logical_not(t > _EPSILON)
+    linear = _KAPPA * t
+    linear += 16
+    linear /= 116
+    np.cbrt(t, out=t)
+    np.copyto(t, linear, where=low)
+    return t
 
 
 def _f_inv(f: NDArray) -> NDArray:
-    return np.where(f**3 > _EPSILON, f**3, (116 * f - 16) / _KAPPA)
+    """The inverse of `_f`, in place."""
+    f = np.asarray(f, dtype=np.float64)
+    cube = f**3
+    high = cube > _EPSILON
+    f *= 116
+    f -= 16
+    f /= _KAPPA
+    np.copyto(f, cube, where=high)
+    return f
+
+
+def _lab_planes(t: list[NDArray], out: NDArray) -> None:
+    """L*, a*, b* from the white-relative X/Xn, Y/Yn, Z/Zn planes (consumed)."""
+    fx, fy, fz = (_f(p) for p in t)
+    out[:, 0] = 116 * fy - 16
+    fx -= fy
+    fx *= 500
+    out[:, 1] = fx
+    fz -= fy
+    fz *= -200
+    out[:, 2] = fz
+
+
+def _xyz_planes(lab: NDArray, white: NDArray) -> list[NDArray]:
+    """X, Y, Z float64 planes from a block of L*a*b*."""
+    lum, a, b = (lab[:, i].astype(np.float64) for i in range(3))
+    fy = lum
+    fy += 16
+    fy /= 116
+    fx = a / 500 + fy
+    fz = fy - b / 200
+    planes = [_f_inv(fx), _f_inv(fy), _f_inv(fz)]
+    for p, w in zip(planes, white, strict=True):
+        p *= w
+    return planes
 
 
 def xyz_to_lab(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
@@ -176,10 +270,12 @@ def xyz_to_lab(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     [100.0, 0.0, -0.0]
     """
     v = colour_image(xyz, "xyz", channels=(3,))
-    out_type = float_type(v.dtype)
-    t = v.astype(np.float64) / white_xyz(white)
-    fx, fy, fz = (_f(t[..., i]) for i in range(3))
-    return np.stack([116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)], axis=-1).astype(out_type)
+    wn = white_xyz(white)
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        _lab_planes([block[:, i] / wn[i] for i in range(3)], out)
+
+    return pixel_bands(v, kernel, float_type(v.dtype))
 
 
 def lab_to_xyz(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
@@ -199,12 +295,14 @@ def lab_to_xyz(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     >>> lab_to_xyz(np.array([100.0, 0.0, 0.0])).round(6).tolist()
     [0.950456, 1.0, 1.089058]
     """
-    v = colour_image(lab, "lab", channels=(3,)).astype(np.float64)
-    fy = (v[..., 0] + 16) / 116
-    fx = fy + v[..., 1] / 500
-    fz = fy - v[..., 2] / 200
-    out = np.stack([_f_inv(fx), _f_inv(fy), _f_inv(fz)], axis=-1) * white_xyz(white)
-    return out.astype(float_type(np.asarray(lab).dtype))
+    v = colour_image(lab, "lab", channels=(3,))
+    wn = white_xyz(white)
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        for i, p in enumerate(_xyz_planes(block, wn)):
+            out[:, i] = p
+
+    return pixel_bands(v, kernel, float_type(v.dtype))
 
 
 def _uv(xyz: NDArray) -> tuple[NDArray, NDArray]:
@@ -294,7 +392,23 @@ def rgb_to_lab(image: ArrayLike, *, white: str | tuple[float, float, float] = "D
     >>> rgb_to_lab(np.array([[[255, 255, 255]]], np.uint8)).round(4).tolist()
     [[[100.0, 0.0, 0.0]]]
     """
-    return xyz_to_lab(rgb_to_xyz(image), white=white)
+    img = colour_image(image, channels=(3,))
+    out_type = float_type(img.dtype)
+    wn = white_xyz(white)
+    matrix = srgb_matrix()
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        rgb = _linear_planes(block, img.dtype, True, (0, 1, 2))
+        t = []
+        for i in range(3):
+            x = _row(matrix, i, rgb)
+            if out_type != np.float64:  # XYZ is rounded to the output type in between
+                x = x.astype(out_type).astype(np.float64)
+            x /= wn[i]
+            t.append(x)
+        _lab_planes(t, out)
+
+    return pixel_bands(img, kernel, out_type)
 
 
 def lab_to_rgb(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
@@ -314,7 +428,19 @@ def lab_to_rgb(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     >>> lab_to_rgb(np.array([100.0, 0.0, 0.0])).round(5).tolist()
     [1.0, 1.0, 1.0]
     """
-    return xyz_to_rgb(lab_to_xyz(lab, white=white))
+    v = colour_image(lab, "lab", channels=(3,))
+    out_type = float_type(v.dtype)
+    wn = white_xyz(white)
+    inverse = _inverse_srgb_matrix()
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        xyz = _xyz_planes(block, wn)
+        if out_type != np.float64:  # XYZ is rounded to the output type in between
+            xyz = [p.astype(out_type).astype(np.float64) for p in xyz]
+        for i in range(3):
+            out[:, i] = _encode(_row(inverse, i, xyz))
+
+    return pixel_bands(v, kernel, out_type)
 
 
 _METHODS = ("CIE 1976", "CIE 2000")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -45,3 +47,35 @@ def float_type(dtype: np.dtype) -> np.dtype:
 def to_dtype(values: NDArray, dtype: np.dtype) -> NDArray:
     """Round half to even and saturate for integers; cast for floats."""
     return saturate(values, dtype) if is_integer(dtype) else values.astype(dtype)
+
+
+#: Pixels per band of the colour kernels: their float64 planes and temporaries stay
+#: in cache (see the performance notes: whole-image temporaries were 2-3x slower).
+BAND_PIXELS = 1 << 14
+
+
+def pixel_bands(
+    img: NDArray,
+    kernel: Callable[[NDArray, NDArray], None],
+    dtype: np.dtype | type,
+    channels: int = 3,
+) -> NDArray:
+    """Run ``kernel(block, out)`` on bands of pixels and return the (..., channels) result.
+
+    `block` is an (n, C) view of the input's pixels, `out` the (n, channels) view of
+    the output that the kernel fills. Element-wise kernels give the same values as
+    a whole-image evaluation.
+    """
+    flat = img.reshape(-1, img.shape[-1])
+    out = np.empty((flat.shape[0], channels), dtype)
+    for start in range(0, flat.shape[0], BAND_PIXELS):
+        kernel(flat[start : start + BAND_PIXELS], out[start : start + BAND_PIXELS])
+    return out.reshape(*img.shape[:-1], channels)
+
+
+def store(out: NDArray, i: int, plane: NDArray) -> None:
+    """Write a float64 plane to channel `i` of `out`, rounded and saturated for integers."""
+    if is_integer(out.dtype):
+        np.rint(plane, out=plane)
+        np.clip(plane, 0, dtype_max(out.dtype), out=plane)
+    out[:, i] = plane

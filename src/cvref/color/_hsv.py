@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import cache
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from cvref._core.bands import map_rows
 from cvref._core.dtypes import is_integer
-from cvref._core.validate import check_real
-from cvref.color._common import colour_image, rgb_planes, unit_scale
+from cvref._core.validate import check_choice, check_real
+from cvref.color._common import colour_image, pixel_bands, unit_scale
 
 __all__ = ["hls_to_rgb", "hsv_to_rgb", "rgb_to_hls", "rgb_to_hsv"]
 
@@ -32,12 +34,44 @@ def _scale(img: NDArray, hue_scale: float | None) -> float:
 
 
 def _hue(r: NDArray, g: NDArray, b: NDArray, vmax: NDArray, delta: NDArray) -> NDArray:
-    """Hue in degrees [0, 360); 0 for gray pixels. Ties: red first, then green."""
-    safe = np.where(delta > 0, delta, 1.0)
+    """Hue in degrees [0, 360); 0 for gray pixels. Ties: red first, then green.
+
+    The sector is chosen by multiplying with 0/1 masks (masked copies run at a few ns
+    an element on random masks); for finite values that picks the candidate exactly.
+    Blocks where that meets a non-finite value take masked selection instead.
+    """
+    grey = (delta <= 0).astype(np.float64)
+    safe = delta + grey
+    blue = r - g
+    blue /= safe
+    blue += 4
+    green = b - r
+    green /= safe
+    green += 2
+    red = g - b
+    red /= safe
+    red += 6.0 * (red < 0)  # red % 6 for red in [-1, 1]
+    at_red = vmax == r
+    at_green = ((vmax == g) & ~at_red).astype(np.float64)
+    at_red = at_red.astype(np.float64)
+    h = red * at_red
+    h += green * at_green
+    h += blue * (1 - at_red - at_green)
+    h *= 60.0
+    h *= 1 - grey
+    if np.isfinite(h).all():
+        return h
+    return _hue_masked(r, g, b, vmax, delta)
+
+
+def _hue_masked(r: NDArray, g: NDArray, b: NDArray, vmax: NDArray, delta: NDArray) -> NDArray:
+    """`_hue` by masked selection: the reference form, also right for NaN and infinity."""
+    chroma = delta > 0
+    safe = np.where(chroma, delta, 1.0)
     h = np.where(
         vmax == r, ((g - b) / safe) % 6, np.where(vmax == g, (b - r) / safe + 2, (r - g) / safe + 4)
     )
-    return np.where(delta > 0, 60.0 * h, 0.0)
+    return np.where(chroma, 60.0 * h, 0.0)
 
 
 def _store(h: NDArray, x: NDArray, y: NDArray, img: NDArray, hue_scale: float) -> NDArray:
@@ -62,8 +96,9 @@ def rgb_to_hsv(
     Returns
     -------
     (..., 3) ndarray, dtype of `image`
-        (H, S, V): H in [0, hue_scale), S and V in [0, max]; integers rounded half
-        to even (a hue rounding up to a full turn wraps to 0).
+        (H, S, V): H in [0, hue_scale), S and V in [0, max]; integer outputs are
+        the exact values rounded half to even (a hue rounding up to a full turn
+        wraps to 0), computed through exact tables for uint8.
 
     Notes
     -----
@@ -80,17 +115,7 @@ def rgb_to_hsv(
             [120, 255, 255]]], dtype=uint8)
     """
     img = colour_image(image, channels=(3,))
-    scale = _scale(img, hue_scale)
-    top = unit_scale(img.dtype)
-
-    def convert(block: NDArray) -> NDArray:
-        r, g, b = (p / top for p in rgb_planes(block, channel_order))
-        vmax = np.maximum(np.maximum(r, g), b)
-        delta = vmax - np.minimum(np.minimum(r, g), b)
-        s = np.divide(delta, vmax, out=np.zeros_like(vmax), where=vmax > 0)
-        return _store(_hue(r, g, b, vmax, delta), s, vmax, img, scale)
-
-    return _banded(img, convert)
+    return _forward(img, _scale(img, hue_scale), channel_order, hls=False)
 
 
 def rgb_to_hls(
@@ -113,28 +138,176 @@ def rgb_to_hls(
     array([[[  0, 128, 255]]], dtype=uint8)
     """
     img = colour_image(image, channels=(3,))
-    scale = _scale(img, hue_scale)
+    return _forward(img, _scale(img, hue_scale), channel_order, hls=True)
+
+
+def _forward(img: NDArray, scale: float, channel_order: str, hls: bool) -> NDArray:
+    """RGB -> (H, S, V) or (H, L, S), band by band of pixels."""
+    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
+    order = (0, 1, 2) if channel_order == "rgb" else (2, 1, 0)
+    if img.dtype == np.uint8 and float(scale).is_integer():
+        return pixel_bands(img, _tables_kernel(order, int(scale), hls), img.dtype)
+    if is_integer(img.dtype) and float(scale).is_integer():
+        # integers: the exact values rounded half to even. Every quotient below is of
+        # two integers held exactly (float32 for 8 bits, float64 for 16), so a
+        # correctly rounded division lands exactly on the ties and nowhere near them.
+        ct = np.float32 if img.dtype == np.uint8 else np.float64
+
+        def kernel(block: NDArray, out: NDArray) -> None:
+            planes = [block[:, j].astype(ct) for j in order]
+            _exact(planes, out, ct(unit_scale(img.dtype)), ct(scale), hls)
+
+        return pixel_bands(img, kernel, img.dtype)
     top = unit_scale(img.dtype)
 
-    def convert(block: NDArray) -> NDArray:
-        r, g, b = (p / top for p in rgb_planes(block, channel_order))
-        vmax = np.maximum(np.maximum(r, g), b)
-        vmin = np.minimum(np.minimum(r, g), b)
+    def convert(block: NDArray, out: NDArray) -> None:
+        if top == 1:
+            r, g, b = (block[:, j].astype(np.float64) for j in order)
+        else:
+            r, g, b = (np.divide(block[:, j], top, dtype=np.float64) for j in order)
+        vmax = np.maximum(r, g)
+        np.maximum(vmax, b, out=vmax)
+        vmin = np.minimum(r, g)
+        np.minimum(vmin, b, out=vmin)
         delta = vmax - vmin
-        light = (vmax + vmin) / 2
-        denom = np.where(light < 0.5, vmax + vmin, 2 - vmax - vmin)
-        s = np.divide(delta, denom, out=np.zeros_like(delta), where=(delta > 0) & (denom > 0))
-        return _store(_hue(r, g, b, vmax, delta), light, s, img, scale)
+        if hls:
+            total = vmax + vmin
+            light = total / 2
+            lower = (light < 0.5).astype(np.float64)
+            denom = 2 - vmax
+            denom -= vmin
+            denom *= 1 - lower
+            denom += total * lower
+            if not np.isfinite(denom).all():
+                denom = np.where(light < 0.5, total, 2 - vmax - vmin)
+            chroma = (delta > 0) & (denom > 0)
+            x, y = light, np.divide(delta, denom, out=np.zeros_like(delta), where=chroma)
+        else:
+            x, y = np.divide(delta, vmax, out=np.zeros_like(vmax), where=vmax > 0), vmax
+        h = _hue(r, g, b, vmax, delta)
+        if is_integer(img.dtype):
+            out[:] = _store(h, x, y, img, scale)
+            return
+        h /= 360.0
+        h *= scale
+        out[:, 0], out[:, 1], out[:, 2] = h, x, y
 
-    return _banded(img, convert)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):  # NaN, inf pass
+        return pixel_bands(img, convert, img.dtype)
 
 
-def _banded(img: NDArray, convert: object) -> NDArray:
-    """`convert` applied to row bands of `img` (any leading shape; channels last)."""
-    if img.ndim < 3:
-        return convert(img)  # type: ignore[operator]
-    rows = img.reshape(-1, img.shape[-2], 3)
-    return map_rows(rows, convert, img.dtype, raw=True).reshape(img.shape)  # type: ignore[arg-type]
+def _rhe(p: NDArray[np.int64], q: NDArray[np.int64]) -> NDArray[np.int64]:
+    """p / q rounded half to even, in integers (q > 0)."""
+    quot, rem = np.divmod(p, q)
+    up = (2 * rem > q) | ((2 * rem == q) & (quot % 2 == 1))
+    return quot + up
+
+
+@cache
+def _hue_table(scale: int) -> NDArray[np.uint8]:
+    """Exact 8-bit hue by (maximal channel, numerator + 255, delta): index
+    ``((511 k + num + 255) << 8) | d`` with num = G - B, B - R, R - G for k = 0, 1, 2."""
+    k, num, d = np.meshgrid(np.arange(3), np.arange(-255, 256), np.arange(256), indexing="ij")
+    turn = num + 2 * k * d + np.where((k == 0) & (num < 0), 6 * d, 0)
+    hue = _rhe(scale * turn, np.maximum(6 * d, 1))
+    hue[(d == 0) | (hue >= scale)] = 0
+    return np.clip(hue, 0, 255).astype(np.uint8).ravel()
+
+
+@cache
+def _saturation_table(hls: bool) -> NDArray[np.uint8]:
+    """Exact 8-bit saturation: by ``(V << 8) | d`` (HSV) or ``(max + min) << 8 | d`` (HLS)."""
+    key, d = np.meshgrid(np.arange(511 if hls else 256), np.arange(256), indexing="ij")
+    den = np.where(key < 255, key, 510 - key) if hls else key
+    s = np.where((d > 0) & (den > 0), _rhe(255 * d, np.maximum(den, 1)), 0)
+    return np.clip(s, 0, 255).astype(np.uint8).ravel()
+
+
+@cache
+def _lightness_table() -> NDArray[np.uint8]:
+    """Exact 8-bit lightness (max + min) / 2 by max + min."""
+    total = np.arange(511)
+    return _rhe(total, np.full_like(total, 2)).astype(np.uint8)
+
+
+def _tables_kernel(order: tuple[int, int, int], scale: int, hls: bool) -> Callable:
+    """8-bit HSV/HLS through exact tables: a few byte operations and gathers a pixel."""
+    hue_table, sat_table = _hue_table(scale), _saturation_table(hls)
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        r, g, b = (block[:, j] for j in order)
+        vmax = np.maximum(r, g)
+        np.maximum(vmax, b, out=vmax)
+        vmin = np.minimum(r, g)
+        np.minimum(vmin, b, out=vmin)
+        d = vmax - vmin
+        r16, g16, b16 = (p.astype(np.int16) for p in (r, g, b))
+        num = r16 - g16
+        num += 2 * 511 + 255
+        other = b16 - r16
+        other += 511 + 255
+        np.copyto(num, other, where=vmax == g)
+        np.subtract(g16, b16, out=other)
+        other += 255
+        np.copyto(num, other, where=vmax == r)
+        index = num.astype(np.int32)
+        index <<= 8
+        index |= d
+        out[:, 0] = hue_table.take(index)
+        key = vmax.astype(np.int32)
+        if hls:
+            key += vmin
+            out[:, 1] = _lightness_table().take(key)
+        key <<= 8
+        key |= d
+        out[:, 2 if hls else 1] = sat_table.take(key)
+        if not hls:
+            out[:, 2] = vmax
+
+    return kernel
+
+
+def _exact(planes: list[NDArray], out: NDArray, top: np.floating, scale: np.floating, hls: bool):
+    """HSV/HLS of integer-valued planes, each result the exact value rounded."""
+    r, g, b = planes
+    vmax = np.maximum(np.maximum(r, g), b)
+    vmin = np.minimum(np.minimum(r, g), b)
+    d = vmax - vmin
+    chroma = d > 0
+    # hue = scale (num + offset d) / (6 d) for the maximal channel, red first
+    num = r - g
+    num += 4 * d
+    np.copyto(num, b - r + 2 * d, where=vmax == g)
+    red = g - b
+    red += np.where(g < b, 6 * d, 0).astype(red.dtype)
+    np.copyto(num, red, where=vmax == r)
+    num *= scale
+    hue = np.divide(num, 6 * d, out=np.zeros_like(num), where=chroma)
+    np.rint(hue, out=hue)
+    hue[hue >= scale] = 0  # a hue rounding up to a full turn is 0
+    out[:, 0] = hue
+    if hls:
+        total = vmax + vmin
+        denom = np.where(total < top, total, 2 * top - total).astype(total.dtype)
+        d *= top
+        s = np.divide(d, denom, out=np.zeros_like(d), where=chroma & (denom > 0))
+        total *= 0.5
+        out[:, 1] = np.rint(total, out=total)
+        out[:, 2] = np.rint(s, out=s)
+    else:
+        d *= top
+        s = np.divide(d, vmax, out=np.zeros_like(d), where=vmax > 0)
+        out[:, 1] = np.rint(s, out=s)
+        out[:, 2] = vmax
+
+
+def _banded(img: NDArray, convert: Callable[[NDArray], NDArray]) -> NDArray:
+    """`convert` (element-wise over pixels) applied to bands of pixels of `img`."""
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        out[:] = convert(block)
+
+    return pixel_bands(img, kernel, img.dtype)
 
 
 def _unpack(img: NDArray, hue_scale: float, dtype: np.dtype) -> tuple[NDArray, NDArray, NDArray]:

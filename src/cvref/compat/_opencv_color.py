@@ -40,7 +40,9 @@ from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32
 from cvref._core.validate import check_array
 from cvref.color._bayer import _sites
+from cvref.compat import _opencv_lab
 from cvref.compat._opencv_hsv import FORWARD, INVERSE, cvt_hexcone
+from cvref.compat._opencv_lab import *  # noqa: F403 (the XYZ and Lab codes)
 
 __all__ = [
     "COLOR_BGR2BGRA",
@@ -104,6 +106,7 @@ __all__ = [
     "COLOR_YCrCb2BGR",
     "COLOR_YCrCb2RGB",
     "cvtColor",
+    *(n for n in _opencv_lab.__all__ if n.startswith("COLOR_")),
 ]
 
 COLOR_BGR2BGRA = COLOR_RGB2RGBA = 0
@@ -325,6 +328,8 @@ def cvtColor(
         return _into(dst, _sat(np.stack(planes, axis=-1), img.dtype))
     if code in FORWARD or code in INVERSE:
         return _into(dst, cvt_hexcone(img, code, int(dstCn), ipp))
+    if code in _opencv_lab.CODES:
+        return _into(dst, _opencv_lab.cvt_cie(img, code))
     if code in _BAYER_SENSOR or code in _BAYER_BGRA or code in _BAYER_GRAY:
         _channels(img, 1, code)
         if img.dtype.kind == "f":

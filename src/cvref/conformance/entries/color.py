@@ -48,6 +48,32 @@ _HEXCONE_INVERSE = (54, 55, 70, 71, 60, 61, 72, 73)
 _IPP_HEXCONE = (68, 69, 70, 71, 72, 73)
 
 
+# XYZ and Lab: code -> (source channels, dtypes cvref matches exactly); the forward
+# codes take 4 channels too
+_CIE_EXACT: dict[int, tuple[tuple[int, ...], tuple[str, ...]]] = {
+    **{c: ((3, 4), ("uint8", "uint16", "float32")) for c in (32, 33)},
+    **{c: ((3,), ("uint8", "uint16", "float32")) for c in (34, 35)},
+    **{c: ((3, 4), ("uint8", "float32")) for c in (44, 45)},
+    **{c: ((3, 4), ("uint8",)) for c in (74, 75)},
+}
+# the Lab paths cvref does not reproduce bit for bit (entries opencv-lab-*)
+_CIE_APPROX: dict[str, dict[int, tuple[tuple[int, ...], tuple[str, ...]]]] = {
+    "lab8-inverse": {c: ((3,), ("uint8",)) for c in (56, 57, 78, 79)},
+    "lab32-inverse": {c: ((3,), ("float32",)) for c in (56, 57, 78, 79)},
+    "lrgb32": {c: ((3, 4), ("float32",)) for c in (74, 75)},
+}
+
+
+@st.composite
+def _cie_cases(draw: st.DrawFn, codes: dict[int, tuple[tuple[int, ...], tuple[str, ...]]]):
+    code = draw(st.sampled_from(sorted(codes)))
+    channels, dtypes = codes[code]
+    img = draw(images(dtypes=dtypes, channels=channels, overrange=True, nonfinite=code < 36))
+    if img.dtype == np.float32 and code in (56, 57, 78, 79):  # L*a*b*, out of gamut too
+        img = img * np.array([100, 254, 254], np.float32) - np.array([0, 127, 127], np.float32)
+    return Case((img, code))
+
+
 @st.composite
 def _cvtcolor_cases(draw: st.DrawFn, paths: str = "default") -> Case:
     """A cvtColor call.
@@ -55,8 +81,10 @@ def _cvtcolor_cases(draw: st.DrawFn, paths: str = "default") -> Case:
     `paths` is "default" (OpenCV's own kernels with IPP on: the 8-bit codes IPP takes
     are left out), "all" (for IPP off) or "ipp" (only the 8-bit codes IPP takes).
     """
-    codes = sorted(_CODES) + list(_HEXCONE_FORWARD + _HEXCONE_INVERSE)
+    codes = sorted(_CODES) + list(_HEXCONE_FORWARD + _HEXCONE_INVERSE) + sorted(_CIE_EXACT)
     code = draw(st.sampled_from(_IPP_HEXCONE if paths == "ipp" else codes))
+    if code in _CIE_EXACT:
+        return draw(_cie_cases({code: _CIE_EXACT[code]}))
     if code in _CODES:
         channels, dtypes = _CODES[code]
         img = draw(images(dtypes=dtypes, channels=(channels,), overrange=True, nonfinite=True))
@@ -134,6 +162,43 @@ register(
         "(89 of 2^24 inputs differ by one); HLS_FULL->RGB rounds in the first 8 (W // 8) "
         "columns and truncates after, where IPP truncates about 99.4% of the time. Measured over "
         "400 cases: 7.7e-5 of values differ, by one",
+    ),
+    Entry(
+        "cvtColor",
+        "opencv",
+        CV + "cvtColor",
+        "cv2.cvtColor",
+        lambda: _cie_cases(_CIE_APPROX["lab8-inverse"]),
+        variant="opencv-lab8-inverse",
+        tier=Lsb(3, 0.03),
+        reason="8-bit Lab -> RGB: OpenCV's integer tables (L -> Y, a/b -> X/Z, inverse "
+        "gamma) are not reproduced; cvref models them with 14-bit XYZ and a 12-bit gamma "
+        "index. Measured on all 2^24 inputs: 97.75% of values exact, max 3 (sRGB codes); "
+        "98.39%, max 1 (linear codes)",
+    ),
+    Entry(
+        "cvtColor",
+        "opencv",
+        CV + "cvtColor",
+        "cv2.cvtColor",
+        lambda: _cie_cases(_CIE_APPROX["lab32-inverse"]),
+        variant="opencv-lab32-inverse",
+        tier=Close(rtol=0, atol=1e-4),
+        reason="float32 Lab -> RGB: OpenCV interpolates the sRGB encoding and orders its "
+        "float32 products in a way not pinned down; cvref encodes in double. Measured: 75% "
+        "of values exact, max 8e-5 (sRGB); 79%, max 3.2e-6 (linear)",
+    ),
+    Entry(
+        "cvtColor",
+        "opencv",
+        CV + "cvtColor",
+        "cv2.cvtColor",
+        lambda: _cie_cases(_CIE_APPROX["lrgb32"]),
+        variant="opencv-lrgb32",
+        tier=Close(rtol=0, atol=0.03),
+        reason="float32 linear RGB -> Lab: OpenCV's cube root is a spline in the vector body "
+        "and cv::cubeRoot (not correctly rounded) in the row tail; cvref rounds the cube "
+        "root correctly. Measured: 56% of values exact, max 0.026",
     ),
     Entry(
         "rgb_to_gray",
@@ -314,9 +379,9 @@ register(
         _rgb(("uint8",)),
         tier=Lsb(1, 0.02),
         periodic=(0, 180),
-        reason="OpenCV's 8-bit HSV divides through fixed-point reciprocal tables; cvref computes "
-        "the hexcone in float64 and rounds half to even (hue compared around its 180 circle). "
-        "Measured on all 2^24 colours: 1.1% of values differ, by one level",
+        reason="OpenCV's 8-bit HSV divides through fixed-point reciprocal tables; cvref rounds "
+        "the exact hexcone values half to even (hue compared around its 180 circle). "
+        "Measured on all 2^24 colours: 1.13% of values differ, by one level",
         bench=Bench(lambda i: Case((i,)), dtypes=("uint8", "float32"), channels=(3,)),
     ),
     Entry(
@@ -328,7 +393,7 @@ register(
         variant="opencv-full",
         tier=Lsb(1, 0.02),
         periodic=(0, 256),
-        reason="as rgb_to_hsv/opencv with OpenCV's 0..255 hue (256 to a turn); measured 0.95% "
+        reason="as rgb_to_hsv/opencv with OpenCV's 0..255 hue (256 to a turn); measured 0.94% "
         "of values differ, by one level",
     ),
     Entry(
@@ -339,8 +404,10 @@ register(
         _rgb(("uint8",)),
         tier=Lsb(1, 0.1),
         periodic=(0, 180),
-        reason="OpenCV's 8-bit HLS runs its float path and rounds; cvref's float64 hexcone "
-        "rounds ties apart (measured on all 2^24 colours: 6.4% of values, by one level)",
+        reason="OpenCV's 8-bit HLS rounds float32 values (x * (1/255) through its float "
+        "kernel), so exact ties such as an odd max + min fall either way; cvref rounds the "
+        "exact values half to even. Measured on all 2^24 colours: 5.7% of values differ "
+        "(lightness 16.5%), by one level",
     ),
     Entry(
         "rgb_to_hls",
@@ -351,8 +418,9 @@ register(
         variant="opencv-full",
         tier=Lsb(1, 0.3),
         periodic=(0, 256),
-        reason="OpenCV routes 8-bit HLS_FULL through IPP, whose rounding is not public: "
-        "measured on all 2^24 colours, 25% of values differ, never by more than one level",
+        reason="OpenCV routes 8-bit HLS_FULL through IPP, which rounds the lightness half up "
+        "((max + min + 1) >> 1) where cvref rounds half to even: measured on all 2^24 "
+        "colours, 24.9% of values differ (lightness 49%), never by more than one level",
     ),
     Entry(
         "rgb_to_hsv",

@@ -1,0 +1,464 @@
+"""``cv2.cvtColor`` for the CIE XYZ and L*a*b* codes (OpenCV 5.1, black-box emulation).
+
+x0, x1, x2 are the source channels in memory order (``BGR*`` codes: x0 = B), M the
+sRGB/D65 matrix [[0.412453, 0.357580, 0.180423], [0.212671, 0.715160, 0.072169],
+[0.019334, 0.119193, 0.950227]], M^-1 = [[3.240479, -1.53715, -0.498535],
+[-0.969256, 1.875991, 0.041556], [0.055648, -0.204043, 1.057311]], white
+(0.950456, 1, 1.088754); ``DESC(x, n) = (x + 2**(n-1)) >> n`` (flooring shift); all
+integer results saturate. 4-channel sources are accepted by the forward codes (alpha
+ignored); outputs always have 3 channels. 16U and float64 raise TypeError for Lab,
+float64 for XYZ. IPP is not used by any of these codes (results are identical with
+``cv2.ipp.setUseIPP(False)``).
+
+**Exact** (bit for bit on every test of ``tests/oracle/test_cvtcolor_cie.py``):
+
+- XYZ 8U/16U forward: ``X = DESC(R 1689 + G 1465 + B 739, 12)``, Y (871, 2929, 296),
+  Z (79, 488, 3892); inverse ``R = DESC(X 13273 - Y 6296 - Z 2042, 12)``,
+  G (-3970, 7684, 170), B (228, -836, 4331). No gamma, no width dependence.
+- XYZ 32F, both directions, with float32 coefficients k (M or M^-1, columns in memory
+  order), unfused: columns ``j < 4 (W // 4)`` of each row take
+  ``(x2 k2 + x1 k1) + x0 k0``, the last ``W % 4`` columns ``(x0 k0 + x1 k1) + x2 k2``.
+  No clipping.
+- Lab 8U forward (sRGB and linear codes): gamma table ``G[i] = RHE(2040 f32(dec(i/255)))``
+  (linear codes ``8 i``), coefficients ``RHE(4096 M / white)``, cube-root table ``F`` of
+  3072 entries in 2**15 units (``F[324] = 17745``), then
+  ``L = DESC(296 fY - 1336934, 15)``, ``a = DESC(500 (fX - fY) + 2**22, 15)``,
+  ``b = DESC(200 (fY - fZ) + 2**22, 15)`` with ``fX = F[DESC(sum G C, 12)]``.
+- Lab 32F forward, sRGB codes: inputs clipped to [0, 1], ``ci = RHE(16384 c)``, a
+  33**3 int16 table at (b, g, r) = k/32 holding ``RHE(16384 L/100)``,
+  ``RHE(64 (a + 128))``, ``RHE(64 (b + 128))``, trilinear weights from 4 bits
+  ``(ci >> 5) & 15`` of cell ``ci >> 9``, ``DESC(sum, 12)``; output ``i/16384*100`` and
+  ``i/16384*256 - 128`` in float32. The table is the float32 formula (decoding in
+  double rounded to float32, ``(v2 m2 + v1 m1) + v0 m0`` with m = M/white in float32,
+  cube root in double rounded to float32) except 70 entries that OpenCV's SoftFloat
+  rounds the other way; those are listed in ``_LUT_FIXES``.
+
+**Not exact** (closest model found; measured tiers in the test file):
+
+- Lab 32F forward, linear codes (LRGB2Lab): inputs clipped to [0, 1], then direct
+  float maths, but OpenCV's cube root is ``cv::cubeRoot`` (not correctly rounded) in
+  the scalar row tail and a spline in the vector body. Modelled with the float32
+  formula ``(x0 m0 + x1 m1) + x2 m2`` and the correctly rounded cube root: about half
+  the values exact, max |d| 0.02.
+- Lab 8U inverse: OpenCV's integer tables are not reproduced. Model: XYZ from the
+  double formula rounded to 2**-14, matrix ``RHE(4096 M^-1 white)``, a 12-bit index
+  ``clip(DESC(., 14), 0, 4095)``; linear codes ``(i 255) >> 12`` (so white gives 254),
+  sRGB codes ``RHE(255 enc(i / 4096))``. All 2^24 inputs: 97.75% of the values exact,
+  max |d| 3 (sRGB); 98.39%, max 1 (linear).
+- Lab 32F inverse: float32 formula with the white folded into M^-1, output clipped to
+  [0, 1]; sRGB encoding in double (OpenCV interpolates it). About 75% of the values
+  exact, max |d| 8e-5 (sRGB); 79%, max 3.2e-6 (linear).
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cvref._core.errors import ShapeError
+from cvref._core.fma import fma32
+
+__all__ = [
+    "CODES",
+    "COLOR_BGR2XYZ",
+    "COLOR_RGB2XYZ",
+    "COLOR_XYZ2BGR",
+    "COLOR_XYZ2RGB",
+    "FOUR_CHANNEL_CODES",
+    "COLOR_BGR2Lab",
+    "COLOR_LBGR2Lab",
+    "COLOR_LRGB2Lab",
+    "COLOR_Lab2BGR",
+    "COLOR_Lab2LBGR",
+    "COLOR_Lab2LRGB",
+    "COLOR_Lab2RGB",
+    "COLOR_RGB2Lab",
+    "cvt_cie",
+]
+
+COLOR_BGR2XYZ, COLOR_RGB2XYZ, COLOR_XYZ2BGR, COLOR_XYZ2RGB = 32, 33, 34, 35
+COLOR_BGR2Lab, COLOR_RGB2Lab, COLOR_Lab2BGR, COLOR_Lab2RGB = 44, 45, 56, 57
+COLOR_LBGR2Lab, COLOR_LRGB2Lab, COLOR_Lab2LBGR, COLOR_Lab2LRGB = 74, 75, 78, 79
+
+_XYZ_DTYPES = ("uint8", "uint16", "float32")
+_LAB_DTYPES = ("uint8", "float32")
+#: code -> (source channel count, accepted source dtype names)
+CODES: dict[int, tuple[int, tuple[str, ...]]] = {
+    **{c: (3, _XYZ_DTYPES) for c in (32, 33, 34, 35)},
+    **{c: (3, _LAB_DTYPES) for c in (44, 45, 56, 57, 74, 75, 78, 79)},
+}
+#: codes that also take a 4-channel source (the alpha channel is ignored)
+FOUR_CHANNEL_CODES = frozenset({32, 33, 44, 45, 74, 75})
+
+# code -> (BGR memory order, sRGB gamma)
+_XYZ_FORWARD = {32: True, 33: False}
+_XYZ_INVERSE = {34: True, 35: False}
+_LAB_FORWARD = {44: (True, True), 45: (False, True), 74: (True, False), 75: (False, False)}
+_LAB_INVERSE = {56: (True, True), 57: (False, True), 78: (True, False), 79: (False, False)}
+
+_M = np.array(
+    [[0.412453, 0.357580, 0.180423], [0.212671, 0.715160, 0.072169], [0.019334, 0.119193, 0.950227]]
+)
+_M_INV = np.array(
+    [
+        [3.240479, -1.53715, -0.498535],
+        [-0.969256, 1.875991, 0.041556],
+        [0.055648, -0.204043, 1.057311],
+    ]
+)
+_WHITE = np.array([0.950456, 1.0, 1.088754])
+_XYZ_INT = np.array([[1689, 1465, 739], [871, 2929, 296], [79, 488, 3892]], np.int32)
+_XYZ_INV_INT = np.array([[13273, -6296, -2042], [-3970, 7684, 170], [228, -836, 4331]], np.int32)
+_F32 = np.float32
+_LAB_THRESHOLD = 216 / 24389  # (6/29)**3
+_LAB_SLOPE = 841 / 108  # (29/6)**2 / 3
+_LAB_KAPPA = 24389 / 27
+
+# (blue, green, red, channel, OpenCV value) of the 33**3 table entries where OpenCV's
+# SoftFloat pow/cbrt rounds differently from the float32 formula (each by 1).
+_LUT_FIXES = (
+    (1, 12, 25, 2, 11996),
+    (1, 23, 1, 1, 3924),
+    (1, 24, 16, 0, 11604),
+    (2, 21, 21, 0, 10905),
+    (2, 25, 7, 2, 12542),
+    (4, 21, 2, 0, 9808),
+    (4, 26, 21, 1, 5986),
+    (5, 6, 7, 1, 8323),
+    (5, 29, 31, 2, 13574),
+    (7, 6, 25, 0, 7376),
+    (8, 8, 23, 2, 9890),
+    (8, 14, 0, 1, 5666),
+    (9, 16, 22, 2, 10572),
+    (9, 22, 29, 2, 11963),
+    (9, 30, 26, 0, 14686),
+    (10, 18, 5, 1, 5372),
+    (11, 8, 28, 1, 12188),
+    (12, 14, 7, 0, 7046),
+    (12, 22, 30, 1, 9153),
+    (13, 32, 21, 1, 4936),
+    (14, 9, 27, 1, 11959),
+    (14, 11, 31, 1, 12181),
+    (14, 28, 15, 2, 11086),
+    (15, 4, 22, 1, 12155),
+    (15, 26, 12, 1, 4954),
+    (15, 30, 29, 0, 15030),
+    (16, 14, 17, 0, 8154),
+    (16, 29, 31, 1, 7681),
+    (17, 3, 32, 1, 13515),
+    (17, 18, 12, 1, 7040),
+    (17, 23, 11, 0, 11120),
+    (17, 25, 20, 1, 6603),
+    (18, 32, 27, 1, 6263),
+    (19, 8, 28, 0, 8781),
+    (19, 17, 26, 1, 10085),
+    (20, 13, 32, 1, 12192),
+    (20, 17, 17, 1, 8516),
+    (20, 31, 6, 0, 14227),
+    (21, 2, 19, 1, 12485),
+    (21, 13, 29, 2, 7553),
+    (22, 25, 25, 1, 7927),
+    (22, 27, 4, 1, 4867),
+    (23, 20, 15, 0, 10420),
+    (23, 20, 27, 0, 11704),
+    (24, 8, 2, 2, 3702),
+    (24, 15, 2, 1, 8175),
+    (24, 15, 15, 0, 8684),
+    (24, 23, 8, 0, 11244),
+    (24, 27, 9, 1, 5405),
+    (25, 18, 25, 2, 6880),
+    (25, 22, 28, 2, 7843),
+    (25, 30, 17, 1, 5684),
+    (26, 12, 8, 0, 7221),
+    (27, 16, 28, 2, 6315),
+    (27, 23, 14, 0, 11646),
+    (28, 5, 23, 2, 4155),
+    (28, 30, 21, 1, 6558),
+    (29, 3, 9, 1, 12699),
+    (29, 3, 13, 1, 12837),
+    (29, 7, 10, 1, 11954),
+    (29, 25, 19, 2, 6859),
+    (30, 8, 1, 1, 11583),
+    (30, 24, 11, 0, 12013),
+    (30, 26, 28, 2, 7318),
+    (31, 3, 31, 2, 4454),
+    (31, 7, 16, 1, 12588),
+    (31, 18, 0, 0, 9584),
+    (31, 22, 0, 1, 7419),
+    (31, 28, 20, 1, 7272),
+    (32, 1, 15, 1, 13420),
+)
+
+
+def _descale(x: NDArray, n: int) -> NDArray:
+    """``(x + 2**(n-1)) >> n`` with a flooring shift: OpenCV's CV_DESCALE."""
+    return (x + (1 << (n - 1))) >> n
+
+
+def _srgb_decode(x: NDArray) -> NDArray[np.float64]:
+    x = np.asarray(x, np.float64)
+    return np.where(x <= 0.04045, x / 12.92, ((x + 0.055) / 1.055) ** 2.4)
+
+
+def _srgb_encode(x: NDArray) -> NDArray[np.float64]:
+    x = np.asarray(x, np.float64)
+    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.abs(x) ** (1 / 2.4) - 0.055)
+
+
+@functools.cache
+def _lab8_tables() -> tuple[NDArray[np.int32], NDArray[np.int32], NDArray[np.int32]]:
+    """(sRGB gamma table x 2040, Lab coefficients x 4096 (rows X, Y, Z; columns R, G, B),
+    cube-root table x 2**15) of the 8-bit forward path."""
+    x = np.arange(256, dtype=_F32) / _F32(255)
+    gamma = np.rint(_F32(2040) * _srgb_decode(x).astype(_F32)).astype(np.int32)
+    coeffs = np.rint(4096 * _M / _WHITE[:, None]).astype(np.int32)
+    j = np.arange(3072, dtype=_F32)
+    t = (_F32(1 / 2040) * j).astype(_F32)
+    linear = fma32(t, _F32(_LAB_SLOPE), _F32(16 / 116))  # one fused multiply-add
+    cube_root = np.cbrt(t.astype(np.float64)).astype(_F32)
+    f = np.where(t < _F32(_LAB_THRESHOLD), linear, cube_root)
+    cbrt_tab = np.rint(np.float64(32768) * f).astype(np.int32)
+    cbrt_tab[324] = 17745  # OpenCV's SoftFloat cbrt is 1 ulp low here
+    return gamma, coeffs, cbrt_tab
+
+
+@functools.cache
+def _lab_lut33() -> NDArray[np.int32]:
+    """The (blue, green, red, channel) 33**3 x 3 table of the float32 sRGB -> Lab path."""
+    k = np.arange(33, dtype=_F32) / _F32(32)
+    blue, green, red = np.meshgrid(k, k, k, indexing="ij")
+    v = [_srgb_decode(c).astype(_F32) for c in (red, green, blue)]
+    m = (_M / _WHITE[:, None]).astype(_F32)
+    xyz = [(v[2] * m[i, 2] + v[1] * m[i, 1]) + v[0] * m[i, 0] for i in range(3)]
+    threshold = _F32(_LAB_THRESHOLD)
+    f = [
+        np.where(
+            t > threshold,
+            np.cbrt(t.astype(np.float64)).astype(_F32),
+            t * _F32(_LAB_SLOPE) + _F32(16 / 116),
+        )
+        for t in xyz
+    ]
+    lightness = np.where(xyz[1] > threshold, _F32(116) * f[1] - _F32(16), _F32(_LAB_KAPPA) * xyz[1])
+    a = _F32(500) * (f[0] - f[1])
+    b = _F32(200) * (f[1] - f[2])
+    planes = [lightness * _F32(16384 / 100), (a + _F32(128)) * _F32(64), (b + _F32(128)) * _F32(64)]
+    lut = np.rint(np.stack(planes, -1)).astype(np.int32)
+    for ib, ig, ir, channel, value in _LUT_FIXES:
+        lut[ib, ig, ir, channel] = value
+    return lut.reshape(-1, 3)
+
+
+def _rgb(img: NDArray, bgr: bool) -> tuple[NDArray, NDArray, NDArray]:
+    """(R, G, B) planes of a 3- or 4-channel source."""
+    return (
+        (img[..., 2], img[..., 1], img[..., 0]) if bgr else (img[..., 0], img[..., 1], img[..., 2])
+    )
+
+
+def _xyz_int(img: NDArray, bgr: bool) -> NDArray:
+    r, g, b = (p.astype(np.int32) for p in _rgb(img, bgr))
+    c = _XYZ_INT
+    planes = [_descale(r * c[i, 0] + g * c[i, 1] + b * c[i, 2], 12) for i in range(3)]
+    return np.clip(np.stack(planes, -1), 0, np.iinfo(img.dtype).max).astype(img.dtype)
+
+
+def _xyz_inverse_int(img: NDArray, bgr: bool) -> NDArray:
+    x, y, z = (img[..., i].astype(np.int32) for i in range(3))
+    c = _XYZ_INV_INT
+    planes = [_descale(x * c[i, 0] + y * c[i, 1] + z * c[i, 2], 12) for i in range(3)]
+    out = np.stack(planes[::-1] if bgr else planes, -1)
+    return np.clip(out, 0, np.iinfo(img.dtype).max).astype(img.dtype)
+
+
+def _matrix32(img: NDArray, k: NDArray[np.float32]) -> NDArray[np.float32]:
+    """``k @ x`` per pixel in float32 with OpenCV's vector-body / row-tail summation order."""
+    x0, x1, x2 = img[..., 0], img[..., 1], img[..., 2]
+    body = [(x2 * k[i, 2] + x1 * k[i, 1]) + x0 * k[i, 0] for i in range(3)]
+    out = np.stack(body, -1)
+    tail = 4 * (img.shape[1] // 4)
+    if tail < img.shape[1]:
+        t0, t1, t2 = x0[:, tail:], x1[:, tail:], x2[:, tail:]
+        out[:, tail:] = np.stack(
+            [(t0 * k[i, 0] + t1 * k[i, 1]) + t2 * k[i, 2] for i in range(3)], -1
+        )
+    return out
+
+
+def _lab8(img: NDArray, bgr: bool, srgb: bool) -> NDArray[np.uint8]:
+    gamma, c, cbrt_tab = _lab8_tables()
+    lin = gamma if srgb else np.arange(256, dtype=np.int32) * 8
+    r, g, b = (lin[p] for p in _rgb(img, bgr))
+    fx, fy, fz = (cbrt_tab[_descale(r * c[i, 0] + g * c[i, 1] + b * c[i, 2], 12)] for i in range(3))
+    lightness = _descale(296 * fy - 1336934, 15)
+    a = _descale(500 * (fx - fy) + (128 << 15), 15)
+    bb = _descale(200 * (fy - fz) + (128 << 15), 15)
+    return np.clip(np.stack([lightness, a, bb], -1), 0, 255).astype(np.uint8)
+
+
+def _lab32_interpolated(img: NDArray, bgr: bool) -> NDArray[np.float32]:
+    lut = _lab_lut33()
+    r, g, b = _rgb(img, bgr)
+    with np.errstate(invalid="ignore"):
+        ci = [
+            np.rint(np.clip(p, _F32(0), _F32(1)) * _F32(16384)).astype(np.int32) for p in (b, g, r)
+        ]
+    cell = [c >> 9 for c in ci]
+    frac = [(c >> 5) & 15 for c in ci]
+    acc = np.zeros((*r.shape, 3), np.int32)
+    for db in (0, 1):
+        wb = frac[0] if db else 16 - frac[0]
+        ib = np.minimum(cell[0] + db, 32) * 1089
+        for dg in (0, 1):
+            wg = wb * (frac[1] if dg else 16 - frac[1])
+            ig = ib + np.minimum(cell[1] + dg, 32) * 33
+            for dr in (0, 1):
+                w = wg * (frac[2] if dr else 16 - frac[2])
+                acc += w[..., None] * lut[ig + np.minimum(cell[2] + dr, 32)]
+    i = _descale(acc, 12).astype(_F32) / _F32(16384)
+    return np.stack(
+        [
+            i[..., 0] * _F32(100),
+            i[..., 1] * _F32(256) - _F32(128),
+            i[..., 2] * _F32(256) - _F32(128),
+        ],
+        -1,
+    )
+
+
+def _lab32_direct(img: NDArray, bgr: bool) -> NDArray[np.float32]:
+    """Linear RGB (clipped to [0, 1]) -> Lab in float32 with a correctly rounded cube root."""
+    m = (_M / _WHITE[:, None]).astype(_F32)
+    if bgr:
+        m = m[:, ::-1]
+    with np.errstate(invalid="ignore"):
+        clipped = np.clip(img[..., :3], _F32(0), _F32(1))  # OpenCV clips here too
+    x0, x1, x2 = clipped[..., 0], clipped[..., 1], clipped[..., 2]
+    xyz = [(x0 * m[i, 0] + x1 * m[i, 1]) + x2 * m[i, 2] for i in range(3)]
+    threshold = _F32(_LAB_THRESHOLD)
+    with np.errstate(invalid="ignore", over="ignore"):
+        f = [
+            np.where(
+                t > threshold,
+                np.cbrt(t.astype(np.float64)).astype(_F32),
+                t * _F32(_LAB_SLOPE) + _F32(16 / 116),
+            )
+            for t in xyz
+        ]
+        lightness = np.where(
+            xyz[1] > threshold, _F32(116) * f[1] - _F32(16), _F32(_LAB_KAPPA) * xyz[1]
+        )
+        return np.stack([lightness, _F32(500) * (f[0] - f[1]), _F32(200) * (f[1] - f[2])], -1)
+
+
+def _lab_to_xyz(lightness: NDArray, a: NDArray, b: NDArray) -> tuple[NDArray, NDArray, NDArray]:
+    """(X/Xn, Y, Z/Zn) from L*, a*, b* in the dtype of the inputs."""
+    dt = lightness.dtype.type
+    fy = (lightness + dt(16)) * dt(1 / 116)
+    fx = fy + a * dt(1 / 500)
+    fz = fy - b * dt(1 / 200)
+
+    def finv(f: NDArray) -> NDArray:
+        return np.where(f > dt(6 / 29), f * f * f, (f - dt(16 / 116)) * dt(108 / 841))
+
+    y = np.where(lightness > dt(8), fy * fy * fy, lightness * dt(1 / _LAB_KAPPA))
+    return finv(fx), y, finv(fz)
+
+
+def _lab32_inverse(img: NDArray, bgr: bool, srgb: bool) -> NDArray[np.float32]:
+    k = (_M_INV * _WHITE[None, :]).astype(_F32)
+    with np.errstate(invalid="ignore", over="ignore"):
+        x, y, z = _lab_to_xyz(img[..., 0], img[..., 1], img[..., 2])
+        planes = [(z * k[i, 2] + y * k[i, 1]) + x * k[i, 0] for i in range(3)]
+        rgb = np.clip(np.stack(planes[::-1] if bgr else planes, -1), _F32(0), _F32(1))
+        return _srgb_encode(rgb).astype(_F32) if srgb else rgb
+
+
+@functools.cache
+def _lab8_inverse_tables() -> tuple[NDArray[np.int32], ...]:
+    """X/Xn by (L8, a8), Y by L8 and Z/Zn by (L8, b8) x 2**14; M^-1 with the white folded in
+    x 4096; the sRGB and linear 8-bit tables on the 12-bit index."""
+    code = np.arange(256, dtype=np.float64)
+    x, y, z = _lab_to_xyz(code[:, None] * (100 / 255), code[None, :] - 128, code[None, :] - 128)
+    x_tab, z_tab = (np.rint(t * 16384).astype(np.int32) for t in (x, z))
+    y_tab = np.rint(y[:, 0] * 16384).astype(np.int32)
+    coeffs = np.rint(_M_INV * _WHITE[None, :] * 4096).astype(np.int32)
+    index = np.arange(4096)
+    srgb = np.rint(255 * _srgb_encode(index / 4096)).astype(np.uint8)
+    return x_tab, y_tab, z_tab, coeffs, srgb, ((index * 255) >> 12).astype(np.uint8)
+
+
+def _lab8_inverse(img: NDArray, bgr: bool, srgb: bool) -> NDArray[np.uint8]:
+    x_tab, y_tab, z_tab, coeffs, srgb_tab, lin_tab = _lab8_inverse_tables()
+    lightness, a, b = img[..., 0], img[..., 1], img[..., 2]
+    x, y, z = x_tab[lightness, a], y_tab[lightness], z_tab[lightness, b]
+    planes = [np.clip(_descale(x * c[0] + y * c[1] + z * c[2], 14), 0, 4095) for c in coeffs]
+    tab = srgb_tab if srgb else lin_tab
+    return tab[np.stack(planes[::-1] if bgr else planes, -1)]
+
+
+def cvt_cie(img: NDArray, code: int) -> NDArray:
+    """``cv2.cvtColor(img, code)`` for the XYZ and Lab codes.
+
+    Parameters
+    ----------
+    img : (H, W, C) ndarray of uint8, uint16 or float32
+        Non-empty source; C = 3, or 4 for the codes in `FOUR_CHANNEL_CODES`.
+    code : int
+        One of the keys of `CODES`.
+
+    Returns
+    -------
+    (H, W, 3) ndarray, dtype of `img`
+
+    Raises
+    ------
+    TypeError
+        If the dtype is not one OpenCV accepts for `code` (16U for Lab, float64).
+    ShapeError
+        If the channel count does not fit `code`.
+    ValueError
+        If `code` is not an XYZ or Lab code.
+
+    Examples
+    --------
+    >>> white = np.full((1, 1, 3), 255, np.uint8)
+    >>> cvt_cie(white, COLOR_RGB2Lab).tolist()
+    [[[255, 128, 128]]]
+    >>> cvt_cie(white, COLOR_RGB2XYZ).tolist()
+    [[[242, 255, 255]]]
+    """
+    code = int(code)
+    if code not in CODES:
+        raise ValueError(f"code must be an XYZ or Lab cvtColor code ({sorted(CODES)}), got {code}")
+    channels, dtypes = CODES[code]
+    if img.dtype.name not in dtypes:
+        raise TypeError(f"cvtColor code {code} takes {' or '.join(dtypes)}, got {img.dtype}")
+    allowed = (3, 4) if code in FOUR_CHANNEL_CODES else (channels,)
+    if img.ndim != 3 or img.shape[2] not in allowed:
+        want = " or ".join(str(n) for n in allowed)
+        raise ShapeError(f"cvtColor code {code} needs a {want}-channel src, got shape {img.shape}")
+    floating = img.dtype == np.float32
+    if code in _XYZ_FORWARD:
+        bgr = _XYZ_FORWARD[code]
+        if not floating:
+            return _xyz_int(img, bgr)
+        k = _M.astype(_F32)
+        with np.errstate(invalid="ignore", over="ignore"):
+            return _matrix32(img, k[:, ::-1] if bgr else k)
+    if code in _XYZ_INVERSE:
+        bgr = _XYZ_INVERSE[code]
+        if not floating:
+            return _xyz_inverse_int(img, bgr)
+        k = _M_INV.astype(_F32)
+        with np.errstate(invalid="ignore", over="ignore"):
+            return _matrix32(img, k[::-1] if bgr else k)
+    if code in _LAB_FORWARD:
+        bgr, srgb = _LAB_FORWARD[code]
+        if not floating:
+            return _lab8(img, bgr, srgb)
+        return _lab32_interpolated(img, bgr) if srgb else _lab32_direct(img, bgr)
+    bgr, srgb = _LAB_INVERSE[code]
+    return _lab32_inverse(img, bgr, srgb) if floating else _lab8_inverse(img, bgr, srgb)

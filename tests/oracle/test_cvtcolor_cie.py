@@ -1,0 +1,175 @@
+"""cvtColor's XYZ and L*a*b* codes (cvref.compat._opencv_lab) against OpenCV.
+
+8-bit codes run on all 2^24 source triples (a 4096 x 4096 image, in row chunks of
+2^21 pixels); 16-bit and float32 codes on random images of many widths, because
+OpenCV's float kernels treat a row's last ``W % 4`` pixels differently.
+"""
+
+from __future__ import annotations
+
+import cv2  # an oracle: part of the test extra, never skipped
+import numpy as np
+import pytest
+
+from cvref._core.errors import ShapeError
+from cvref.compat import _opencv_lab as lab
+
+WIDTHS = (1, 2, 3, 4, 5, 7, 8, 15, 16, 17, 31, 33, 64, 333, 1001)
+CHUNK_ROWS = 512  # 2^21 pixels per chunk keeps every process well under 1 GB
+FORWARD = [32, 33, 44, 45, 74, 75]
+INVERSE_XYZ = [34, 35]
+INVERSE_LAB = [56, 57, 78, 79]
+NAMES = {
+    code: name for name in lab.__all__ if name.startswith("COLOR_") for code in [getattr(lab, name)]
+}
+
+
+def _every_triple(first_row: int) -> np.ndarray:
+    v = np.arange(first_row * 4096, (first_row + CHUNK_ROWS) * 4096, dtype=np.uint32)
+    rgb = np.stack([(v >> 16) & 255, (v >> 8) & 255, v & 255], axis=-1).astype(np.uint8)
+    return rgb.reshape(CHUNK_ROWS, 4096, 3)
+
+
+def _differences(code: int, chunks) -> tuple[float, float]:
+    """(max |d|, fraction of values that differ) of cvt_cie against cv2.cvtColor."""
+    worst, differing, total = 0.0, 0, 0
+    for src in chunks:
+        got, want = lab.cvt_cie(src, code), cv2.cvtColor(src, code)
+        assert got.dtype == want.dtype
+        assert got.shape == want.shape
+        d = np.abs(got.astype(np.float64) - want)
+        worst = max(worst, float(d.max()))
+        differing += int(np.count_nonzero(d))
+        total += d.size
+    return worst, differing / total
+
+
+def _all_chunks():
+    return (_every_triple(row) for row in range(0, 4096, CHUNK_ROWS))
+
+
+def test_code_values_are_opencvs():
+    for code, name in NAMES.items():
+        assert getattr(cv2, name) == code, name
+    assert set(NAMES) == set(lab.CODES)
+
+
+@pytest.mark.parametrize("code", FORWARD + INVERSE_XYZ, ids=lambda c: NAMES[c])
+def test_8bit_exact_on_every_triple(code):
+    assert _differences(code, _all_chunks()) == (0.0, 0.0)
+
+
+# OpenCV's 8-bit Lab -> RGB uses integer tables that are not reproduced; the model
+# (double formula, 14-bit XYZ, 12-bit index, see the module docstring) is off by at
+# most these amounts on all 2^24 (L, a, b) byte triples (measured: 3 and 2.249% for
+# the sRGB codes, 1 and 1.611% for the linear ones).
+LAB_8BIT_BOUNDS = {56: (3, 0.0225), 57: (3, 0.0225), 78: (1, 0.0162), 79: (1, 0.0162)}
+
+
+@pytest.mark.parametrize("code", INVERSE_LAB, ids=lambda c: NAMES[c])
+def test_8bit_lab_inverse_bound_on_every_triple(code):
+    worst, fraction = _differences(code, _all_chunks())
+    max_d, max_fraction = LAB_8BIT_BOUNDS[code]
+    assert worst <= max_d
+    assert fraction <= max_fraction
+
+
+def _random_sources(code: int, dtype: str, channels: int, seed: int):
+    rng = np.random.default_rng(seed)
+    for width in WIDTHS:
+        shape = (max(2, 2000 // width), width)
+        if dtype != "float32":
+            top = np.iinfo(dtype).max
+            yield rng.integers(0, top, (*shape, channels), endpoint=True).astype(dtype)
+        elif code in INVERSE_LAB:  # L, a, b well outside the gamut
+            planes = [rng.uniform(-20, 120, shape), rng.uniform(-160, 160, shape)]
+            planes.append(rng.uniform(-160, 160, shape))
+            yield np.stack(planes, -1).astype(np.float32)
+        else:
+            yield rng.uniform(-0.5, 1.5, (*shape, channels)).astype(np.float32)
+
+
+CASES = [
+    (code, dtype, channels)
+    for code, (_, dtypes) in sorted(lab.CODES.items())
+    for dtype in dtypes
+    for channels in ((3, 4) if code in lab.FOUR_CHANNEL_CODES else (3,))
+    if not (dtype == "uint8" and code in INVERSE_LAB)
+]
+# Measured (max |d|, fraction differing) on these inputs where the model is not exact:
+# LRGB2Lab: OpenCV's cube root (cv::cubeRoot in the row tail, a spline in the vector
+# body) is not correctly rounded (measured 0.0174 and 43.9%; 0.026 seen on other
+# seeds); float Lab -> RGB: the operation order is not matched and OpenCV interpolates
+# the sRGB encoding (measured 7.9e-5 and 24.5% for sRGB, 3.1e-6 and 21.3% for linear).
+FLOAT_BOUNDS = {
+    74: (0.03, 0.45),
+    75: (0.03, 0.45),
+    56: (1e-4, 0.26),
+    57: (1e-4, 0.26),
+    78: (4e-6, 0.23),
+    79: (4e-6, 0.23),
+}
+
+
+@pytest.mark.parametrize(
+    ("code", "dtype", "channels"),
+    CASES,
+    ids=[f"{NAMES[c]}-{d}-{n}ch" for c, d, n in CASES],
+)
+def test_random_images_of_many_widths(code, dtype, channels):
+    worst, fraction = _differences(code, _random_sources(code, dtype, channels, seed=code))
+    if dtype == "float32" and code in FLOAT_BOUNDS:
+        max_d, max_fraction = FLOAT_BOUNDS[code]
+        assert worst <= max_d
+        assert fraction <= max_fraction
+    else:
+        assert (worst, fraction) == (0.0, 0.0)
+
+
+@pytest.mark.parametrize("code", [33, 35, 45], ids=lambda c: NAMES[c])
+def test_row_roi_views_follow_the_roi_width(code):
+    rng = np.random.default_rng(4)
+    wide = rng.uniform(-0.5, 1.5, (40, 60, 3)).astype(np.float32)
+    for width in (1, 7, 15, 17, 33):
+        view = wide[:, 3 : 3 + width]
+        assert np.array_equal(lab.cvt_cie(view, code), cv2.cvtColor(view, code))
+
+
+def test_ipp_switch_changes_nothing():
+    """IPP is not used for these codes: OpenCV gives the same pixels with it off."""
+    rng = np.random.default_rng(6)
+    x8 = rng.integers(0, 256, (64, 333, 3)).astype(np.uint8)
+    x32 = rng.uniform(-0.5, 1.5, (64, 333, 3)).astype(np.float32)
+    for code in FORWARD + INVERSE_XYZ + INVERSE_LAB:
+        for src in (x8, x32):
+            with_ipp = cv2.cvtColor(src, code)
+            try:
+                cv2.ipp.setUseIPP(False)
+                without_ipp = cv2.cvtColor(src, code)
+            finally:
+                cv2.ipp.setUseIPP(True)
+            assert np.array_equal(with_ipp, without_ipp), code
+    assert cv2.ipp.useIPP()
+
+
+@pytest.mark.parametrize("code", sorted(lab.CODES), ids=lambda c: NAMES[c])
+def test_rejects_what_opencv_rejects(code):
+    _, dtypes = lab.CODES[code]
+    for dtype in ("uint8", "uint16", "float32", "float64"):
+        src = np.zeros((2, 5, 3), dtype)
+        try:
+            cv2.cvtColor(src, code)
+        except cv2.error:
+            assert dtype not in dtypes
+            with pytest.raises(TypeError, match=str(code)):
+                lab.cvt_cie(src, code)
+        else:
+            assert dtype in dtypes
+    four = np.zeros((2, 5, 4), np.uint8)
+    if code in lab.FOUR_CHANNEL_CODES:
+        assert lab.cvt_cie(four, code).shape == cv2.cvtColor(four, code).shape == (2, 5, 3)
+    else:
+        with pytest.raises(cv2.error):
+            cv2.cvtColor(four, code)
+        with pytest.raises(ShapeError, match="3-channel"):
+            lab.cvt_cie(four, code)
