@@ -13,6 +13,7 @@ MODULES = [
     "cvref.quality",
     "cvref.compat.opencv",
     "cvref.compat.skimage",
+    "cvref.compat.colour",
     "cvref.conformance",
     "cvref.conformance.strategies",
 ]

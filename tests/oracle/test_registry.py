@@ -22,11 +22,12 @@ def test_entry_within_tier(entry):
 
 
 def test_every_compat_function_is_registered():
+    import cvref.compat.colour as co
     import cvref.compat.opencv as cv
     import cvref.compat.skimage as sk
 
     registered = {(e.oracle, e.compat) for e in ENTRIES if e.compat}
-    for oracle, module in (("opencv", cv), ("skimage", sk)):
+    for oracle, module in (("opencv", cv), ("skimage", sk), ("colour", co)):
         missing = [
             n
             for n in module.__all__

@@ -16,6 +16,16 @@ integer conversions round in the input's float dtype; uint16 to uint8 takes the 
 byte; ``adjust_gamma`` and ``adjust_log`` truncate for every dtype but uint8 and
 work in float32 for float32 images; ``rescale_intensity`` truncates integer
 outputs; ``mean_squared_error`` squares float32 differences in float32.
+
+Colour (``skimage.color``, in `cvref.compat._skimage_color`): ``rgb2gray``,
+``gray2rgb``, ``rgb2hsv``, ``hsv2rgb``, ``rgb2xyz``, ``xyz2rgb``, ``xyz2lab``,
+``lab2xyz``, ``rgb2lab``, ``lab2rgb``, ``xyz2luv``, ``luv2xyz``, ``rgb2luv``,
+``luv2rgb``, ``rgb2ycbcr``, ``ycbcr2rgb``, ``rgb2yuv``, ``yuv2rgb``,
+``deltaE_cie76``, ``deltaE_ciede2000``: scikit-image's rounded constants
+(0.008856, 7.787, its white table and matrices with their numerical inverses),
+float32 arithmetic for float32 input, its clipping (``xyz2rgb`` to [0, 1], negative
+Z in ``lab2xyz`` with a warning) and its ``channel_axis``, ``illuminant`` and
+``observer`` arguments.
 """
 
 from __future__ import annotations
@@ -31,22 +41,64 @@ from numpy.typing import ArrayLike, NDArray
 from cvref._core.dtypes import SUPPORTED_DTYPES
 from cvref._core.errors import ShapeError
 from cvref._core.validate import check_array, check_real
+from cvref.compat._skimage_color import (
+    deltaE_cie76,
+    deltaE_ciede2000,
+    gray2rgb,
+    hsv2rgb,
+    lab2rgb,
+    lab2xyz,
+    luv2rgb,
+    luv2xyz,
+    rgb2gray,
+    rgb2hsv,
+    rgb2lab,
+    rgb2luv,
+    rgb2xyz,
+    rgb2ycbcr,
+    rgb2yuv,
+    xyz2lab,
+    xyz2luv,
+    xyz2rgb,
+    ycbcr2rgb,
+    yuv2rgb,
+)
 from cvref.intensity import apply_lut, negative
 
 __all__ = [
     "adjust_gamma",
     "adjust_log",
     "cumulative_distribution",
+    "deltaE_cie76",
+    "deltaE_ciede2000",
     "equalize_adapthist",
     "equalize_hist",
+    "gray2rgb",
     "histogram",
+    "hsv2rgb",
     "img_as_float",
     "img_as_ubyte",
     "img_as_uint",
     "invert",
+    "lab2rgb",
+    "lab2xyz",
+    "luv2rgb",
+    "luv2xyz",
     "mean_squared_error",
     "peak_signal_noise_ratio",
     "rescale_intensity",
+    "rgb2gray",
+    "rgb2hsv",
+    "rgb2lab",
+    "rgb2luv",
+    "rgb2xyz",
+    "rgb2ycbcr",
+    "rgb2yuv",
+    "xyz2lab",
+    "xyz2luv",
+    "xyz2rgb",
+    "ycbcr2rgb",
+    "yuv2rgb",
 ]
 
 _DTYPES = (*SUPPORTED_DTYPES, np.dtype(bool))

@@ -1,5 +1,13 @@
 """Registry entries, one module per topic. Importing this package registers them all."""
 
-from cvref.conformance.entries import color, histogram, intensity, quality
+from cvref.conformance.entries import (
+    atlas,
+    color,
+    colour_compat,
+    histogram,
+    intensity,
+    quality,
+    skimage_color,
+)
 
-__all__ = ["color", "histogram", "intensity", "quality"]
+__all__ = ["atlas", "color", "colour_compat", "histogram", "intensity", "quality", "skimage_color"]
