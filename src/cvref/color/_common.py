@@ -79,3 +79,25 @@ def store(out: NDArray, i: int, plane: NDArray) -> None:
         np.rint(plane, out=plane)
         np.clip(plane, 0, dtype_max(out.dtype), out=plane)
     out[:, i] = plane
+
+
+#: Pixels per BLAS call of `weighted_sum`: OpenBLAS runs a matrix-vector product
+#: single-threaded below 9216 elements (2048 x 3 here). Threaded BLAS on such tiny
+#: products is slow and erratic (see the performance notes).
+BLAS_PIXELS = 2048
+
+
+def weighted_sum(colour: NDArray, weights: NDArray) -> NDArray:
+    """``colour @ weights`` for an (n, 3) float block, in single-threaded BLAS calls."""
+    n = colour.shape[0]
+    body = n - n % BLAS_PIXELS
+    out = np.empty(n, np.result_type(colour, weights))
+    if body:
+        np.matmul(
+            colour[:body].reshape(-1, BLAS_PIXELS, colour.shape[1]),
+            weights,
+            out=out[:body].reshape(-1, BLAS_PIXELS),
+        )
+    if body < n:
+        np.matmul(colour[body:], weights, out=out[body:])
+    return out

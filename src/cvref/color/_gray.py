@@ -9,7 +9,14 @@ from cvref._core.bands import map_rows
 from cvref._core.dtypes import SUPPORTED_DTYPES, dtype_max
 from cvref._core.errors import ShapeError
 from cvref._core.validate import check_array, check_choice
-from cvref.color._common import colour_image, rgb_planes, to_dtype, unit_scale
+from cvref.color._common import (
+    colour_image,
+    pixel_bands,
+    rgb_planes,
+    to_dtype,
+    unit_scale,
+    weighted_sum,
+)
 from cvref.color._transfer import linear_to_srgb, srgb_to_linear
 
 __all__ = ["GRAY_WEIGHTS", "gray_to_rgb", "rgb_to_gray"]
@@ -56,7 +63,10 @@ def rgb_to_gray(
     range       [0, max] when the weights sum to 1
     ==========  =============================================
 
-    The sum is taken in float64 and rounded once; for weights summing to 1 it is
+    For integer images whose weights are short decimals (the named ones, or e.g.
+    scikit-image's 0.2125, 0.7154, 0.0721) the result is the exact weighted sum
+    rounded half to even, computed as an integer sum and one division. Otherwise
+    the sum is taken in float64 and rounded once; for weights summing to 1 it is
     evaluated as ``G + wR (R - G) + wB (B - G)``, so gray pixels stay exactly gray.
     OpenCV's ``cvtColor`` uses 15-bit fixed-point weights (9798, 19235, 3735)/2^15
     and rounds half up (`cvref.compat.opencv.cvtColor`), so 8-bit results can differ by one level
@@ -87,6 +97,25 @@ def rgb_to_gray(
     check_choice(channel_order, "channel_order", ("rgb", "bgr"))
     ri, bi = (0, 2) if channel_order == "rgb" else (2, 0)
     unit = abs(sum(w) - 1.0) < 1e-12
+    exact = _decimal_weights(w, img.dtype)
+    if exact is not None:
+        memory = [0.0, 0.0, 0.0]
+        memory[ri], memory[1], memory[bi] = exact[0]
+        return _exact_luma(img, np.array(memory), exact[1])
+
+    if img.dtype == np.float32:
+        # float64 products summed in float64 and rounded once to float32; a gray
+        # pixel x gives x (1 + O(1e-16)), which rounds back to x
+        memory = [0.0, 0.0, 0.0]
+        memory[ri], memory[1], memory[bi] = w
+        weights = np.array(memory)
+
+        def kernel(block: NDArray, out: NDArray) -> None:
+            out[:, 0] = weighted_sum(block[:, :3].astype(np.float64), weights)
+
+        if img.ndim == 1:
+            return pixel_bands(img[None], kernel, img.dtype, channels=1)[0, 0]
+        return pixel_bands(img, kernel, img.dtype, channels=1)[..., 0]
 
     def luma(block: NDArray[np.float64]) -> NDArray:
         r, g, b = block[..., ri], block[..., 1], block[..., bi]
@@ -99,6 +128,45 @@ def rgb_to_gray(
     rows = img.reshape(-1, img.shape[-2], img.shape[-1])  # (..., W, C) -> (rows, W, C)
     out = map_rows(rows, luma, img.dtype, shape=rows.shape[:2])
     return out.reshape(img.shape[:-1])
+
+
+def _decimal_weights(
+    w: tuple[float, float, float], dtype: np.dtype
+) -> tuple[tuple[int, int, int], int] | None:
+    """Integer weights and their divisor 10^k when `w` are short decimals, for integers.
+
+    Then ``sum(k_i x_i) / 10^k`` is exact in float32 (uint8, k <= 4) or float64
+    (uint16, k <= 6), and one correctly rounded division rounds it exactly: a tie
+    of the exact value is representable, and other values are at least 10^-k away
+    from one, far more than the division's error.
+    """
+    if dtype.kind != "u":
+        return None
+    for k in range(5 if dtype == np.uint8 else 7):
+        scaled = [round(x * 10**k) for x in w]
+        if all(abs(x * 10**k - n) < 1e-9 * 10**k for x, n in zip(w, scaled, strict=True)):
+            if min(scaled) < 0:
+                return None
+            return (scaled[0], scaled[1], scaled[2]), 10**k
+    return None
+
+
+def _exact_luma(img: NDArray, memory_weights: NDArray, divisor: int) -> NDArray:
+    """Integer luma rounded exactly: an integer weighted sum, one division, rounding."""
+    ct = np.float32 if img.dtype == np.uint8 else np.float64
+    weights = memory_weights.astype(ct)
+    top = dtype_max(img.dtype)
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        y = weighted_sum(block[:, :3].astype(ct), weights)  # exact: integers below 2^24
+        y /= ct(divisor)
+        np.rint(y, out=y)
+        np.minimum(y, top, out=y)
+        out[:, 0] = y
+
+    if img.ndim == 1:
+        return pixel_bands(img[None], kernel, img.dtype, channels=1)[0, 0]
+    return pixel_bands(img, kernel, img.dtype, channels=1)[..., 0]
 
 
 def gray_to_rgb(image: ArrayLike, *, alpha: bool = False) -> NDArray:

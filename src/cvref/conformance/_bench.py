@@ -106,7 +106,7 @@ def bench_entry(
     if entry.bench is None:
         return []
     candidate = bound(entry, resolve(entry.candidate))
-    oracle = bound(entry, resolve(entry.reference))
+    oracle = bound(entry, resolve(entry.bench.reference or entry.reference))
     cv2 = None
     if entry.oracle == "opencv":
         import cv2

@@ -67,11 +67,15 @@ class Bench:
         Image dtypes to time.
     channels : tuple of int
         Channel counts to time (1 means a 2-D image).
+    reference : str or callable, optional
+        The oracle call to time, when the entry's reference does more than call the
+        oracle (a change of units, a reordering) that would distort the timing.
     """
 
     make: Callable[[Any], Case]
     dtypes: tuple[str, ...] = ("uint8", "float32")
     channels: tuple[int, ...] = (1, 3)
+    reference: str | Callable[..., Any] | None = None
 
 
 def resolve(target: str | Callable[..., Any]) -> Callable[..., Any]:

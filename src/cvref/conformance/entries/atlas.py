@@ -16,11 +16,18 @@ from typing import Any
 import numpy as np
 
 from cvref import color as core
-from cvref.conformance._registry import Case, Entry, register
+from cvref.conformance._registry import Bench, Case, Entry, register
 from cvref.conformance._tiers import Divergent
 from cvref.conformance.strategies import images
 
 __all__: list[str] = []
+
+
+_TIMED = ("uint8", "float32")
+
+
+def _one(image: np.ndarray) -> Case:
+    return Case((image,))
 
 
 def _rgb8() -> Any:
@@ -100,6 +107,7 @@ def _atlas(
     witness: tuple[int, int, int],
     reason: str,
     periodic: tuple[int, float] | None = None,
+    bench: Any = None,
 ) -> Entry:
     return Entry(
         op,
@@ -112,6 +120,7 @@ def _atlas(
         reason=reason,
         witness=_colour_case(witness, f"the largest difference over all 2^24 colours {witness}"),
         periodic=periodic,
+        bench=None if bench is None else Bench(_one, dtypes=_TIMED, channels=(3,), reference=bench),
     )
 
 
@@ -123,6 +132,7 @@ register(
         _sk_gray,
         max_abs=32.931700000000006,
         witness=(0, 255, 7),
+        bench="skimage.color.rgb2gray",
         reason="cvref's default luma uses the BT.601 weights (0.299, 0.587, 0.114) and returns "
         "uint8; scikit-image's rgb2gray uses (0.2125, 0.7154, 0.0721), also on the encoded "
         "values, and returns float in [0, 1] (x 255 here). Green weighs most: up to 32.9 "
@@ -135,6 +145,7 @@ register(
         _colour_luminance,
         max_abs=78.0055159561771,
         witness=(178, 115, 191),
+        bench="colour.sRGB_to_XYZ",
         reason="colour-science has no gray conversion; its nearest quantity is the luminance "
         "Y of sRGB_to_XYZ, which decodes to linear light (Y x 255 here). cvref's default is "
         "luma on the encoded values (BT.601, as OpenCV and MATLAB). Up to 78 levels apart, "
@@ -148,6 +159,7 @@ register(
         max_abs=0.500000000000071,
         witness=(133, 132, 144),
         periodic=(0, 180),
+        bench="skimage.color.rgb2hsv",
         reason="same hexcone; scikit-image returns float H, S, V in [0, 1] (scaled here to "
         "cvref's 8-bit units: H x 180, S and V x 255), cvref rounds to uint8 with OpenCV's "
         "0..179 hue. Only the rounding remains: at most half a level (plus float64 error), "
@@ -161,6 +173,7 @@ register(
         max_abs=0.5000000000000853,
         witness=(132, 129, 133),
         periodic=(0, 180),
+        bench="colour.RGB_to_HSV",
         reason="as rgb_to_hsv/skimage-defaults: colour's RGB_to_HSV is float in [0, 1] on "
         "x / 255; only cvref's rounding to 8-bit units remains, half a level at most",
     ),
@@ -171,6 +184,7 @@ register(
         _cv2_lab,
         max_abs=2.669692093117007,
         witness=(28, 17, 26),
+        bench=lambda i: _cv2().cvtColor(i, _cv2().COLOR_RGB2Lab),
         reason="OpenCV's 8-bit Lab stores L* x 255/100 and a*, b* + 128 as bytes (decoded "
         "here) through fixed-point tables, with the rounded matrix (0.412453, ...) and white "
         "(0.950456, 1, 1.088754); cvref returns float64 L*a*b* from the exact sRGB matrix. "
@@ -184,6 +198,7 @@ register(
         lambda i: _skimage_color().rgb2lab(i),
         max_abs=0.014887325544169272,
         witness=(0, 127, 255),
+        bench="skimage.color.rgb2lab",
         reason="scikit-image uses the rounded Rec. 709 matrix (0.412453, ...), the white "
         "(0.95047, 1, 1.08883) and the rounded CIE constants 0.008856 and 7.787; cvref "
         "derives the matrix from the sRGB primaries and D65's chromaticity and uses 216/24389 "
@@ -196,6 +211,7 @@ register(
         _colour_lab,
         max_abs=0.021064220035668768,
         witness=(255, 0, 0),
+        bench=lambda i: _colour().XYZ_to_Lab(_colour().sRGB_to_XYZ(i)),
         reason="colour-science's sRGB_to_XYZ uses the 4-decimal IEC matrix (0.4124, ...) and "
         "a near-identity CAT02 adaptation; cvref the matrix derived to full precision. Same "
         "white and CIE constants. Up to 0.021, saturated red most",
@@ -207,6 +223,7 @@ register(
         lambda i: _skimage_color().rgb2ycbcr(i),
         max_abs=20.39162352941176,
         witness=(255, 255, 251),
+        bench="skimage.color.rgb2ycbcr",
         reason="cvref's default is BT.601 full range (Y 0..255, chroma centred on 128, as "
         "JPEG and OpenCV) in uint8; scikit-image's rgb2ycbcr is BT.601 studio range (Y "
         "16..235, chroma 16..240) in float. Up to 20.4 levels, near white most",
@@ -218,6 +235,7 @@ register(
         _colour_ycbcr,
         max_abs=27.23388470588236,
         witness=(255, 4, 254),
+        bench="colour.RGB_to_YCbCr",
         reason="colour-science's RGB_to_YCbCr defaults to BT.709 weights and legal (studio) "
         "range, float normalised to [0, 1] (x 255 here); cvref's default is BT.601 full "
         "range uint8. Up to 27.2 levels, saturated magenta most",

@@ -210,7 +210,7 @@ register(
         reason="OpenCV weights with 15-bit fixed point (9798, 19235, 3735) / 2^15 and rounds half "
         "up; cvref uses the exact BT.601 weights in float64 and rounds half to even. Measured on "
         "all 2^24 8-bit colours: 0.137% differ, by one level",
-        bench=Bench(lambda i: Case((i,)), dtypes=("uint8",), channels=(3,)),
+        bench=Bench(lambda i: Case((i,)), dtypes=("uint8", "float32"), channels=(3,)),
     ),
     Entry(
         "rgb_to_gray",
@@ -235,6 +235,12 @@ register(
         "0.71327, 0.56433), 14-bit fixed point and a rounded Y' inside the differences; cvref "
         "uses the exact coefficients in float64. Measured on all 2^24 colours: Y 0.19%, Cb 14%, "
         "Cr 18% of values differ, never by more than one level",
+        bench=Bench(
+            lambda i: Case((i,)),
+            dtypes=("uint8", "float32"),
+            channels=(3,),
+            reference=lambda i: _cv2().cvtColor(i, _cv2().COLOR_RGB2YCrCb),
+        ),
     ),
     Entry(
         "rgb_to_gray",
