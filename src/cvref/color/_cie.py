@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.validate import check_choice
-from cvref.color._common import colour_image, float_type, pixel_bands, unit_scale
+from cvref.color._common import colour_image, float_type, map_pixels, pixel_bands, unit_scale
 
 __all__ = [
     "WHITES",
@@ -332,13 +332,16 @@ def xyz_to_luv(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     [100.0, 0.0, 0.0]
     """
     v = colour_image(xyz, "xyz", channels=(3,))
-    out_type = float_type(v.dtype)
-    x = v.astype(np.float64)
     wn = white_xyz(white)
     un, vn = _uv(wn)
-    up, vp = _uv(x)
-    lum = 116 * _f(x[..., 1] / wn[1]) - 16
-    return np.stack([lum, 13 * lum * (up - un), 13 * lum * (vp - vn)], axis=-1).astype(out_type)
+
+    def formula(block: NDArray) -> NDArray:
+        x = block.astype(np.float64)
+        up, vp = _uv(x)
+        lum = 116 * _f(x[..., 1] / wn[1]) - 16
+        return np.stack([lum, 13 * lum * (up - un), 13 * lum * (vp - vn)], axis=-1)
+
+    return map_pixels(v, formula, float_type(v.dtype))
 
 
 def luv_to_xyz(luv: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
@@ -359,19 +362,23 @@ def luv_to_xyz(luv: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     [0.950456, 1.0, 1.089058]
     """
     src = colour_image(luv, "luv", channels=(3,))
-    v = src.astype(np.float64)
     wn = white_xyz(white)
     un, vn = _uv(wn)
-    lum = v[..., 0]
-    y = _f_inv((lum + 16) / 116) * wn[1]
-    safe = np.where(lum != 0, 13 * lum, 1.0)
-    up = np.where(lum != 0, v[..., 1] / safe + un, un)
-    vp = np.where(lum != 0, v[..., 2] / safe + vn, vn)
-    x = y * 9 * up / (4 * vp)
-    z = y * (12 - 3 * up - 20 * vp) / (4 * vp)
-    out = np.stack([x, y, z], axis=-1)
-    out[lum == 0] = 0.0
-    return out.astype(float_type(src.dtype))
+
+    def formula(block: NDArray) -> NDArray:
+        v = block.astype(np.float64)
+        lum = v[..., 0]
+        y = _f_inv((lum + 16) / 116) * wn[1]
+        safe = np.where(lum != 0, 13 * lum, 1.0)
+        up = np.where(lum != 0, v[..., 1] / safe + un, un)
+        vp = np.where(lum != 0, v[..., 2] / safe + vn, vn)
+        x = y * 9 * up / (4 * vp)
+        z = y * (12 - 3 * up - 20 * vp) / (4 * vp)
+        out = np.stack([x, y, z], axis=-1)
+        out[lum == 0] = 0.0
+        return out
+
+    return map_pixels(src, formula, float_type(src.dtype))
 
 
 def rgb_to_lab(image: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:

@@ -73,6 +73,19 @@ def pixel_bands(
     return out.reshape(*img.shape[:-1], channels)
 
 
+def map_pixels(
+    img: NDArray, formula: Callable[[NDArray], NDArray], dtype: np.dtype | type, channels: int = 3
+) -> NDArray:
+    """``formula(pixels)`` for an element-wise formula of (n, C) pixel blocks, in bands."""
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        out[:] = formula(block)
+
+    if img.ndim == 1:
+        return formula(img[None])[0].astype(dtype)
+    return pixel_bands(img, kernel, dtype, channels)
+
+
 def store(out: NDArray, i: int, plane: NDArray) -> None:
     """Write a float64 plane to channel `i` of `out`, rounded and saturated for integers."""
     if is_integer(out.dtype):

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.dtypes import is_integer
 from cvref._core.validate import check_choice, check_real
-from cvref.color._common import colour_image, pixel_bands, unit_scale
+from cvref.color._common import colour_image, map_pixels, pixel_bands, unit_scale
 
 __all__ = ["hls_to_rgb", "hsv_to_rgb", "rgb_to_hls", "rgb_to_hsv"]
 
@@ -301,15 +301,6 @@ def _exact(planes: list[NDArray], out: NDArray, top: np.floating, scale: np.floa
         out[:, 2] = vmax
 
 
-def _banded(img: NDArray, convert: Callable[[NDArray], NDArray]) -> NDArray:
-    """`convert` (element-wise over pixels) applied to bands of pixels of `img`."""
-
-    def kernel(block: NDArray, out: NDArray) -> None:
-        out[:] = convert(block)
-
-    return pixel_bands(img, kernel, img.dtype)
-
-
 def _unpack(img: NDArray, hue_scale: float, dtype: np.dtype) -> tuple[NDArray, NDArray, NDArray]:
     top = unit_scale(dtype)
     x = img.astype(np.float64)
@@ -362,7 +353,7 @@ def hsv_to_rgb(
         c = v * s
         return _emit(*_sector(h6, c, v - c), img, channel_order)
 
-    return _banded(img, convert)
+    return map_pixels(img, convert, img.dtype)
 
 
 def hls_to_rgb(
@@ -391,7 +382,7 @@ def hls_to_rgb(
         c = (1 - np.abs(2 * light - 1)) * s
         return _emit(*_sector(h6, c, light - c / 2), img, channel_order)
 
-    return _banded(img, convert)
+    return map_pixels(img, convert, img.dtype)
 
 
 for _f in (rgb_to_hsv, rgb_to_hls, hsv_to_rgb, hls_to_rgb):

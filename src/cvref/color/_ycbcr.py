@@ -7,7 +7,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.dtypes import is_integer
 from cvref._core.validate import check_choice
-from cvref.color._common import colour_image, rgb_planes, to_dtype, unit_scale
+from cvref.color._common import colour_image, map_pixels, rgb_planes, to_dtype, unit_scale
 
 __all__ = ["YCBCR_STANDARDS", "rgb_to_ycbcr", "ycbcr_to_rgb"]
 
@@ -89,13 +89,18 @@ def rgb_to_ycbcr(
     img = colour_image(image, channels=(3,))
     kr, kg, kb = _coefficients(standard)
     scale = unit_scale(img.dtype)
-    r, g, b = (p / scale for p in rgb_planes(img, channel_order))
-    y = kr * r + kg * g + kb * b
-    pb = (b - y) / (2 * (1 - kb))
-    pr = (r - y) / (2 * (1 - kr))
     y0, ys, c0, cs = _levels(img.dtype, full_range)
-    out = np.stack([y0 + ys * y, c0 + cs * pb, c0 + cs * pr], axis=-1)
-    return to_dtype(out, img.dtype)
+    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
+
+    def formula(block: NDArray) -> NDArray:
+        r, g, b = (p / scale for p in rgb_planes(block, channel_order))
+        y = kr * r + kg * g + kb * b
+        pb = (b - y) / (2 * (1 - kb))
+        pr = (r - y) / (2 * (1 - kr))
+        out = np.stack([y0 + ys * y, c0 + cs * pb, c0 + cs * pr], axis=-1)
+        return to_dtype(out, img.dtype)
+
+    return map_pixels(img, formula, img.dtype)
 
 
 def ycbcr_to_rgb(
@@ -124,17 +129,21 @@ def ycbcr_to_rgb(
     img = colour_image(image, channels=(3,))
     kr, kg, kb = _coefficients(standard)
     y0, ys, c0, cs = _levels(img.dtype, full_range)
-    planes = img.astype(np.float64)
-    y = (planes[..., 0] - y0) / ys
-    pb = (planes[..., 1] - c0) / cs
-    pr = (planes[..., 2] - c0) / cs
-    r = y + 2 * (1 - kr) * pr
-    b = y + 2 * (1 - kb) * pb
-    g = (y - kr * r - kb * b) / kg
     scale = unit_scale(img.dtype)
-    rgb = (r, g, b) if channel_order == "rgb" else (b, g, r)
     check_choice(channel_order, "channel_order", ("rgb", "bgr"))
-    return to_dtype(np.stack(rgb, axis=-1) * scale, img.dtype)
+
+    def formula(block: NDArray) -> NDArray:
+        planes = block.astype(np.float64)
+        y = (planes[..., 0] - y0) / ys
+        pb = (planes[..., 1] - c0) / cs
+        pr = (planes[..., 2] - c0) / cs
+        r = y + 2 * (1 - kr) * pr
+        b = y + 2 * (1 - kb) * pb
+        g = (y - kr * r - kb * b) / kg
+        rgb = (r, g, b) if channel_order == "rgb" else (b, g, r)
+        return to_dtype(np.stack(rgb, axis=-1) * scale, img.dtype)
+
+    return map_pixels(img, formula, img.dtype)
 
 
 for _f in (rgb_to_ycbcr, ycbcr_to_rgb):
