@@ -241,15 +241,21 @@ def _tables_kernel(order: tuple[int, int, int], scale: int, hls: bool) -> Callab
         vmin = np.minimum(r, g)
         np.minimum(vmin, b, out=vmin)
         d = vmax - vmin
+        # the row of the maximal channel, chosen by 0/1 multiples (exact in integers;
+        # masked copies cost a few ns an element on random masks)
         r16, g16, b16 = (p.astype(np.int16) for p in (r, g, b))
         num = r16 - g16
         num += 2 * 511 + 255
         other = b16 - r16
         other += 511 + 255
-        np.copyto(num, other, where=vmax == g)
+        other -= num
+        other *= vmax == g
+        num += other
         np.subtract(g16, b16, out=other)
         other += 255
-        np.copyto(num, other, where=vmax == r)
+        other -= num
+        other *= vmax == r
+        num += other
         index = num.astype(np.int32)
         index <<= 8
         index |= d
