@@ -1,8 +1,9 @@
 """cvtColor's XYZ and L*a*b* codes (cvref.compat._opencv_lab) against OpenCV.
 
-8-bit codes run on all 2^24 source triples (a 4096 x 4096 image, in row chunks of
-2^21 pixels); 16-bit and float32 codes on random images of many widths, because
-OpenCV's float kernels treat a row's last ``W % 4`` pixels differently.
+8-bit codes (forward and inverse) run on all 2^24 source triples (a 4096 x 4096 image,
+in row chunks of 2^21 pixels); 16-bit and float32 codes on random images of many widths,
+because OpenCV's float kernels treat a row's last ``W % 4`` (XYZ) or ``W % 8`` (LRGB2Lab)
+pixels differently.
 """
 
 from __future__ import annotations
@@ -54,24 +55,9 @@ def test_code_values_are_opencvs():
     assert set(NAMES) == set(lab.CODES)
 
 
-@pytest.mark.parametrize("code", FORWARD + INVERSE_XYZ, ids=lambda c: NAMES[c])
+@pytest.mark.parametrize("code", FORWARD + INVERSE_XYZ + INVERSE_LAB, ids=lambda c: NAMES[c])
 def test_8bit_exact_on_every_triple(code):
     assert _differences(code, _all_chunks()) == (0.0, 0.0)
-
-
-# OpenCV's 8-bit Lab -> RGB uses integer tables that are not reproduced; the model
-# (double formula, 14-bit XYZ, 12-bit index, see the module docstring) is off by at
-# most these amounts on all 2^24 (L, a, b) byte triples (measured: 3 and 2.249% for
-# the sRGB codes, 1 and 1.611% for the linear ones).
-LAB_8BIT_BOUNDS = {56: (3, 0.0225), 57: (3, 0.0225), 78: (1, 0.0162), 79: (1, 0.0162)}
-
-
-@pytest.mark.parametrize("code", INVERSE_LAB, ids=lambda c: NAMES[c])
-def test_8bit_lab_inverse_bound_on_every_triple(code):
-    worst, fraction = _differences(code, _all_chunks())
-    max_d, max_fraction = LAB_8BIT_BOUNDS[code]
-    assert worst <= max_d
-    assert fraction <= max_fraction
 
 
 def _random_sources(code: int, dtype: str, channels: int, seed: int):
@@ -94,16 +80,16 @@ CASES = [
     for code, (_, dtypes) in sorted(lab.CODES.items())
     for dtype in dtypes
     for channels in ((3, 4) if code in lab.FOUR_CHANNEL_CODES else (3,))
-    if not (dtype == "uint8" and code in INVERSE_LAB)
 ]
 # Measured (max |d|, fraction differing) on these inputs where the model is not exact:
-# LRGB2Lab: OpenCV's cube root (cv::cubeRoot in the row tail, a spline in the vector
-# body) is not correctly rounded (measured 0.0174 and 43.9%; 0.026 seen on other
-# seeds); float Lab -> RGB: the operation order is not matched and OpenCV interpolates
-# the sRGB encoding (measured 7.9e-5 and 24.5% for sRGB, 3.1e-6 and 21.3% for linear).
+# LRGB2Lab: the 8-pixel vector body evaluates a cubic spline whose node values lie within
+# 1 ulp of the cube root in a pattern not reproduced, and the row tail uses cv::cubeRoot,
+# which is not correctly rounded (measured 1.87e-4 and 37.3%); float Lab -> RGB: the
+# operation order is not matched and OpenCV interpolates the sRGB encoding (measured
+# 7.9e-5 and 24.5% for sRGB, 3.1e-6 and 21.3% for linear).
 FLOAT_BOUNDS = {
-    74: (0.03, 0.45),
-    75: (0.03, 0.45),
+    74: (2e-4, 0.38),
+    75: (2e-4, 0.38),
     56: (1e-4, 0.26),
     57: (1e-4, 0.26),
     78: (4e-6, 0.23),
@@ -124,6 +110,46 @@ def test_random_images_of_many_widths(code, dtype, channels):
         assert fraction <= max_fraction
     else:
         assert (worst, fraction) == (0.0, 0.0)
+
+
+def test_lrgb2lab_body_is_the_spline_model():
+    """Away from the row tail, and with the inputs below 0.008856 where the spline is of the
+    linear segment, the model is close to exact; the bound covers the kink at the threshold."""
+    rng = np.random.default_rng(7)
+    src = rng.uniform(0, 1, (16, 64, 3)).astype(np.float32)
+    got, want = lab.cvt_cie(src, lab.COLOR_LRGB2Lab), cv2.cvtColor(src, lab.COLOR_LRGB2Lab)
+    assert np.abs(got - want).max() <= 2e-4
+    # the old exact-cbrt model (no spline) is off by 1e-2 near the threshold
+    low = np.full((1, 8, 3), 0.0075, np.float32)
+    low[0, :, 0] = np.linspace(0.0070, 0.0085, 8)
+    assert np.abs(lab.cvt_cie(low, 75) - cv2.cvtColor(low, 75)).max() <= 2e-4
+
+
+@pytest.mark.parametrize("code", INVERSE_XYZ + INVERSE_LAB, ids=lambda c: NAMES[c])
+def test_dst_cn_appends_opaque_alpha(code):
+    rng = np.random.default_rng(8)
+    for src in (
+        rng.integers(0, 256, (3, 9, 3)).astype(np.uint8),
+        rng.uniform(0, 1, (3, 9, 3)).astype(np.float32),
+    ):
+        for dst_cn in (-1, 0, 3, 4):
+            got = lab.cvt_cie(src, code, dst_cn=dst_cn)
+            want = cv2.cvtColor(src, code, dstCn=dst_cn)
+            assert got.shape == want.shape
+            assert np.array_equal(got[..., 3:], want[..., 3:])
+            assert np.abs(got[..., :3].astype(np.float64) - want[..., :3]).max() <= 1e-4
+        for dst_cn in (1, 2, 5):
+            with pytest.raises(cv2.error):
+                cv2.cvtColor(src, code, dstCn=dst_cn)
+            with pytest.raises(ValueError, match="dst_cn"):
+                lab.cvt_cie(src, code, dst_cn=dst_cn)
+
+
+def test_dst_cn_is_ignored_by_forward_codes():
+    src = np.full((2, 3, 3), 100, np.uint8)
+    for code in FORWARD:
+        assert cv2.cvtColor(src, code, dstCn=4).shape == (2, 3, 3)
+        assert np.array_equal(lab.cvt_cie(src, code, dst_cn=4), cv2.cvtColor(src, code, dstCn=4))
 
 
 @pytest.mark.parametrize("code", [33, 35, 45], ids=lambda c: NAMES[c])

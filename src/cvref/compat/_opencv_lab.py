@@ -6,9 +6,9 @@ sRGB/D65 matrix [[0.412453, 0.357580, 0.180423], [0.212671, 0.715160, 0.072169],
 [-0.969256, 1.875991, 0.041556], [0.055648, -0.204043, 1.057311]], white
 (0.950456, 1, 1.088754); ``DESC(x, n) = (x + 2**(n-1)) >> n`` (flooring shift); all
 integer results saturate. 4-channel sources are accepted by the forward codes (alpha
-ignored); outputs always have 3 channels. 16U and float64 raise TypeError for Lab,
-float64 for XYZ. IPP is not used by any of these codes (results are identical with
-``cv2.ipp.setUseIPP(False)``).
+ignored); outputs have 3 channels (4 with ``dst_cn=4`` on the inverse codes). 16U and
+float64 raise TypeError for Lab, float64 for XYZ. IPP is not used by any of these codes
+(results are identical with ``cv2.ipp.setUseIPP(False)``).
 
 **Exact** (bit for bit on every test of ``tests/oracle/test_cvtcolor_cie.py``):
 
@@ -32,22 +32,31 @@ float64 for XYZ. IPP is not used by any of these codes (results are identical wi
   double rounded to float32, ``(v2 m2 + v1 m1) + v0 m0`` with m = M/white in float32,
   cube root in double rounded to float32) except 70 entries that OpenCV's SoftFloat
   rounds the other way; those are listed in ``_LUT_FIXES``.
+- Lab 8U inverse (all 2^24 byte triples, every code), integer tables in 2**14 units:
+  ``Y = RHE(2**14 y(L))`` and ``fY = RHE(2**14 (L* + 16) / 116)`` with ``L* = 100 L / 255``
+  (y linear at L* <= 8); ``fX = fY + (a 2**14) // 500 - 4194`` (one exception: a = 69
+  gives one more), ``fZ = fY - ((b 2**14) // 200 - 10484)``; f^-1(v) is ``trunc(108 v / 841) - 290``
+  for v <= 3390 (C's truncating division) else ``((v v >> 14) v) >> 14``; then
+  ``i = clip(DESC(sum RHE(4096 M^-1 white) (X, Y, Z), 14), 0, 4095)`` and the 4096-entry
+  output table ``RHE(255 enc(i / 4096))`` (sRGB) or ``(255 i) >> 12`` (linear).
 
 **Not exact** (closest model found; measured tiers in the test file):
 
-- Lab 32F forward, linear codes (LRGB2Lab): inputs clipped to [0, 1], then direct
-  float maths, but OpenCV's cube root is ``cv::cubeRoot`` (not correctly rounded) in
-  the scalar row tail and a spline in the vector body. Modelled with the float32
-  formula ``(x0 m0 + x1 m1) + x2 m2`` and the correctly rounded cube root: about half
-  the values exact, max |d| 0.02.
-- Lab 8U inverse: OpenCV's integer tables are not reproduced. Model: XYZ from the
-  double formula rounded to 2**-14, matrix ``RHE(4096 M^-1 white)``, a 12-bit index
-  ``clip(DESC(., 14), 0, 4095)``; linear codes ``(i 255) >> 12`` (so white gives 254),
-  sRGB codes ``RHE(255 enc(i / 4096))``. All 2^24 inputs: 97.75% of the values exact,
-  max |d| 3 (sRGB); 98.39%, max 1 (linear).
+- Lab 32F forward, linear codes (LRGB2Lab): inputs clipped to [0, 1]. Blocks of 8
+  pixels (``j < 8 (W // 8)``): ``(x2 m2 + x1 m1) + x0 m0``, then f of every value from a
+  natural cubic spline over 1024 intervals of [0, 1.5] through the f function with the
+  old constants (0.008856, 7.787, 16/116), ``L = 903.3 Y`` at or below 0.008856. OpenCV's
+  spline nodes lie within 1 ulp of the cube root in a pattern not reproduced (rounding
+  toward zero matches 78% of the 656 nodes probed). The last ``W % 8`` pixels use
+  ``(x0 m0 + x1 m1) + x2 m2`` and ``cv::cubeRoot``, which is not correctly rounded; the
+  model takes the correctly rounded cube root. Random images: 63% of the values exact,
+  max |d| 1.9e-4.
 - Lab 32F inverse: float32 formula with the white folded into M^-1, output clipped to
   [0, 1]; sRGB encoding in double (OpenCV interpolates it). About 75% of the values
   exact, max |d| 8e-5 (sRGB); 79%, max 3.2e-6 (linear).
+
+The inverse codes take ``dst_cn=4`` (OpenCV's ``dstCn``) and append an opaque alpha; the
+forward codes ignore it, as OpenCV does.
 """
 
 from __future__ import annotations
@@ -115,6 +124,9 @@ _F32 = np.float32
 _LAB_THRESHOLD = 216 / 24389  # (6/29)**3
 _LAB_SLOPE = 841 / 108  # (29/6)**2 / 3
 _LAB_KAPPA = 24389 / 27
+_LAB_THRESHOLD_OLD = 0.008856  # with 7.787 and 903.3: the float32 vector body of LRGB2Lab
+# range of fX = fY + a offset and fZ = fY - b offset (2**14 units) on 8-bit input
+_XZ_LOW, _XZ_HIGH = -8145, 26868
 
 # (blue, green, red, channel, OpenCV value) of the 33**3 table entries where OpenCV's
 # SoftFloat pow/cbrt rounds differently from the float32 formula (each by 1).
@@ -328,17 +340,63 @@ def _lab32_interpolated(img: NDArray, bgr: bool) -> NDArray[np.float32]:
     )
 
 
+@functools.cache
+def _cbrt_spline() -> NDArray[np.float32]:
+    """(1024, 4) float32 cubic coefficients (c0..c3, in t = 1024 x / 1.5 - i) of the natural
+    spline through the Lab f function (old constants) at x_i = 1.5 i / 1024.
+
+    The node values are ``f32(cbrt(x_i))`` rounded toward zero: OpenCV's own nodes lie within
+    1 ulp of the cube root (probed at 656 nodes; this rule matches 78% of them).
+    """
+    x = np.arange(1025) * (1.5 / 1024)
+    root = np.cbrt(x)
+    nearest = root.astype(_F32)
+    down = np.where(nearest > root, np.nextafter(nearest, _F32(0)), nearest)
+    xf = x.astype(_F32)
+    linear = xf * _F32(7.787) + _F32(16 / 116)
+    f = np.where(xf > _F32(_LAB_THRESHOLD_OLD), down, linear).astype(_F32)
+    # c = f''/2 from c[i-1] + 4 c[i] + c[i+1] = 3 (f[i+1] - 2 f[i] + f[i-1]), c[0] = c[n] = 0
+    n = f.size - 1
+    pivot, rhs = np.zeros(n, _F32), np.zeros(n, _F32)
+    for i in range(1, n):
+        second = _F32(3) * (f[i + 1] - _F32(2) * f[i] + f[i - 1])
+        pivot[i] = _F32(1) / (_F32(4) - pivot[i - 1])
+        rhs[i] = (second - rhs[i - 1]) * pivot[i]
+    tab = np.zeros((n, 4), _F32)
+    third, c_next = _F32(1 / 3), _F32(0)
+    for i in range(n - 1, -1, -1):
+        c = rhs[i] - pivot[i] * c_next if i else _F32(0)
+        b = f[i + 1] - f[i] - (c_next + c * _F32(2)) * third
+        tab[i] = (f[i], b, c, (c_next - c) * third)
+        c_next = c
+    return tab
+
+
+def _lab_f_spline(t: NDArray[np.float32]) -> NDArray[np.float32]:
+    tab = _cbrt_spline()
+    scaled = t * _F32(1024 / 1.5)
+    cell = np.clip(np.floor(scaled), 0, 1023).astype(np.intp)
+    frac = scaled - cell.astype(_F32)
+    c = tab[cell]
+    return ((c[..., 3] * frac + c[..., 2]) * frac + c[..., 1]) * frac + c[..., 0]
+
+
 def _lab32_direct(img: NDArray, bgr: bool) -> NDArray[np.float32]:
-    """Linear RGB (clipped to [0, 1]) -> Lab in float32 with a correctly rounded cube root."""
+    """Linear RGB (clipped to [0, 1]) -> Lab in float32.
+
+    Blocks of 8 pixels (columns ``j < 8 (W // 8)``): ``(x2 m2 + x1 m1) + x0 m0``, then f from
+    the cubic spline of `_cbrt_spline` for every value and ``L = 903.3 Y`` at or below
+    0.008856. The last ``W % 8`` pixels: ``(x0 m0 + x1 m1) + x2 m2``, the correctly rounded cube
+    root (OpenCV's cv::cubeRoot is not) and the exact constants.
+    """
     m = (_M / _WHITE[:, None]).astype(_F32)
     if bgr:
         m = m[:, ::-1]
-    with np.errstate(invalid="ignore"):
-        clipped = np.clip(img[..., :3], _F32(0), _F32(1))  # OpenCV clips here too
-    x0, x1, x2 = clipped[..., 0], clipped[..., 1], clipped[..., 2]
-    xyz = [(x0 * m[i, 0] + x1 * m[i, 1]) + x2 * m[i, 2] for i in range(3)]
-    threshold = _F32(_LAB_THRESHOLD)
     with np.errstate(invalid="ignore", over="ignore"):
+        clipped = np.clip(img[..., :3], _F32(0), _F32(1))  # OpenCV clips here too
+        x0, x1, x2 = clipped[..., 0], clipped[..., 1], clipped[..., 2]
+        xyz = [(x0 * m[i, 0] + x1 * m[i, 1]) + x2 * m[i, 2] for i in range(3)]
+        threshold = _F32(_LAB_THRESHOLD)
         f = [
             np.where(
                 t > threshold,
@@ -350,7 +408,18 @@ def _lab32_direct(img: NDArray, bgr: bool) -> NDArray[np.float32]:
         lightness = np.where(
             xyz[1] > threshold, _F32(116) * f[1] - _F32(16), _F32(_LAB_KAPPA) * xyz[1]
         )
-        return np.stack([lightness, _F32(500) * (f[0] - f[1]), _F32(200) * (f[1] - f[2])], -1)
+        out = np.stack([lightness, _F32(500) * (f[0] - f[1]), _F32(200) * (f[1] - f[2])], -1)
+        body = 8 * (img.shape[1] // 8)
+        if body:
+            c0, c1, c2 = x0[:, :body], x1[:, :body], x2[:, :body]
+            xyz = [(c2 * m[i, 2] + c1 * m[i, 1]) + c0 * m[i, 0] for i in range(3)]
+            f = [_lab_f_spline(t) for t in xyz]
+            old = _F32(_LAB_THRESHOLD_OLD)
+            lightness = np.where(xyz[1] > old, _F32(116) * f[1] - _F32(16), _F32(903.3) * xyz[1])
+            out[:, :body] = np.stack(
+                [lightness, _F32(500) * (f[0] - f[1]), _F32(200) * (f[1] - f[2])], -1
+            )
+        return out
 
 
 def _lab_to_xyz(lightness: NDArray, a: NDArray, b: NDArray) -> tuple[NDArray, NDArray, NDArray]:
@@ -377,30 +446,44 @@ def _lab32_inverse(img: NDArray, bgr: bool, srgb: bool) -> NDArray[np.float32]:
 
 
 @functools.cache
-def _lab8_inverse_tables() -> tuple[NDArray[np.int32], ...]:
-    """X/Xn by (L8, a8), Y by L8 and Z/Zn by (L8, b8) x 2**14; M^-1 with the white folded in
-    x 4096; the sRGB and linear 8-bit tables on the 12-bit index."""
-    code = np.arange(256, dtype=np.float64)
-    x, y, z = _lab_to_xyz(code[:, None] * (100 / 255), code[None, :] - 128, code[None, :] - 128)
-    x_tab, z_tab = (np.rint(t * 16384).astype(np.int32) for t in (x, z))
-    y_tab = np.rint(y[:, 0] * 16384).astype(np.int32)
-    coeffs = np.rint(_M_INV * _WHITE[None, :] * 4096).astype(np.int32)
+def _lab8_inverse_tables() -> tuple[NDArray[np.int64], ...]:
+    """The integer tables of the 8-bit Lab -> RGB path (all in 2**14 units).
+
+    (Y by L8, fY by L8, a8 -> fX offset, b8 -> fZ offset, f^-1 on the f range
+    ``_XZ_LOW..`` with the linear segment at or below 3390, the 12-bit matrix with the
+    white folded in, the sRGB and linear output tables on the 12-bit index).
+    """
+    lightness = np.arange(256) * (100 / 255)
+    fy = (lightness + 16) / 116
+    y = np.where(lightness <= 8, lightness / _LAB_KAPPA, fy**3)
+    y_tab, fy_tab = (np.rint(t * 16384).astype(np.int64) for t in (y, fy))
+    code = np.arange(256, dtype=np.int64)
+    a_tab = (code << 14) // 500 - 4194
+    a_tab[69] += 1  # measured: OpenCV's entry is one above the rest of the pattern
+    b_tab = (code << 14) // 200 - 10484
+    f = np.arange(_XZ_LOW, _XZ_HIGH + 1, dtype=np.int64)
+    # (f - 16/116) 108/841 with C's truncating division, and f**3 truncated twice
+    truncated = np.abs(f * 108) // 841
+    linear = np.where(f < 0, -truncated, truncated) - 290
+    xz_tab = np.where(f <= 3390, linear, ((f * f) >> 14) * f >> 14)
+    coeffs = np.rint(_M_INV * _WHITE[None, :] * 4096).astype(np.int64)
     index = np.arange(4096)
     srgb = np.rint(255 * _srgb_encode(index / 4096)).astype(np.uint8)
-    return x_tab, y_tab, z_tab, coeffs, srgb, ((index * 255) >> 12).astype(np.uint8)
+    return y_tab, fy_tab, a_tab, b_tab, xz_tab, coeffs, srgb, ((index * 255) >> 12).astype(np.uint8)
 
 
 def _lab8_inverse(img: NDArray, bgr: bool, srgb: bool) -> NDArray[np.uint8]:
-    x_tab, y_tab, z_tab, coeffs, srgb_tab, lin_tab = _lab8_inverse_tables()
+    y_tab, fy_tab, a_tab, b_tab, xz_tab, coeffs, srgb_tab, lin_tab = _lab8_inverse_tables()
     lightness, a, b = img[..., 0], img[..., 1], img[..., 2]
-    x, y, z = x_tab[lightness, a], y_tab[lightness], z_tab[lightness, b]
+    fy = fy_tab[lightness]
+    x, y, z = xz_tab[fy + a_tab[a] - _XZ_LOW], y_tab[lightness], xz_tab[fy - b_tab[b] - _XZ_LOW]
     planes = [np.clip(_descale(x * c[0] + y * c[1] + z * c[2], 14), 0, 4095) for c in coeffs]
     tab = srgb_tab if srgb else lin_tab
     return tab[np.stack(planes[::-1] if bgr else planes, -1)]
 
 
-def cvt_cie(img: NDArray, code: int) -> NDArray:
-    """``cv2.cvtColor(img, code)`` for the XYZ and Lab codes.
+def cvt_cie(img: NDArray, code: int, *, dst_cn: int = 0) -> NDArray:
+    """``cv2.cvtColor(img, code, dstCn=dst_cn)`` for the XYZ and Lab codes.
 
     Parameters
     ----------
@@ -408,10 +491,14 @@ def cvt_cie(img: NDArray, code: int) -> NDArray:
         Non-empty source; C = 3, or 4 for the codes in `FOUR_CHANNEL_CODES`.
     code : int
         One of the keys of `CODES`.
+    dst_cn : int, optional
+        Output channels of the inverse codes (XYZ2*, Lab2*): 0 (or negative) or 3 give 3,
+        4 appends an opaque alpha (255, 65535 or 1.0). Ignored by the forward codes, as
+        OpenCV ignores it.
 
     Returns
     -------
-    (H, W, 3) ndarray, dtype of `img`
+    (H, W, 3) or (H, W, 4) ndarray, dtype of `img`
 
     Raises
     ------
@@ -420,7 +507,7 @@ def cvt_cie(img: NDArray, code: int) -> NDArray:
     ShapeError
         If the channel count does not fit `code`.
     ValueError
-        If `code` is not an XYZ or Lab code.
+        If `code` is not an XYZ or Lab code, or `dst_cn` is not 0, 3 or 4 for an inverse code.
 
     Examples
     --------
@@ -429,6 +516,8 @@ def cvt_cie(img: NDArray, code: int) -> NDArray:
     [[[255, 128, 128]]]
     >>> cvt_cie(white, COLOR_RGB2XYZ).tolist()
     [[[242, 255, 255]]]
+    >>> cvt_cie(np.array([[[255, 128, 128]]], np.uint8), COLOR_Lab2RGB, dst_cn=4).tolist()
+    [[[255, 255, 255, 255]]]
     """
     code = int(code)
     if code not in CODES:
@@ -440,6 +529,18 @@ def cvt_cie(img: NDArray, code: int) -> NDArray:
     if img.ndim != 3 or img.shape[2] not in allowed:
         want = " or ".join(str(n) for n in allowed)
         raise ShapeError(f"cvtColor code {code} needs a {want}-channel src, got shape {img.shape}")
+    inverse = code in _XYZ_INVERSE or code in _LAB_INVERSE
+    dst_cn = int(dst_cn)
+    if inverse and dst_cn not in (3, 4) and dst_cn > 0:
+        raise ValueError(f"dst_cn must be 0, 3 or 4 for cvtColor code {code}, got {dst_cn}")
+    out = _convert(img, code)
+    if inverse and dst_cn == 4:
+        top = 1 if out.dtype == np.float32 else np.iinfo(out.dtype).max
+        out = np.concatenate([out, np.full((*out.shape[:2], 1), top, out.dtype)], -1)
+    return out
+
+
+def _convert(img: NDArray, code: int) -> NDArray:
     floating = img.dtype == np.float32
     if code in _XYZ_FORWARD:
         bgr = _XYZ_FORWARD[code]
