@@ -329,7 +329,7 @@ def cvtColor(
     if code in FORWARD or code in INVERSE:
         return _into(dst, cvt_hexcone(img, code, int(dstCn), ipp))
     if code in _opencv_lab.CODES:
-        return _into(dst, _opencv_lab.cvt_cie(img, code))
+        return _into(dst, _opencv_lab.cvt_cie(img, code, dst_cn=int(dstCn)))
     if code in _BAYER_SENSOR or code in _BAYER_BGRA or code in _BAYER_GRAY:
         _channels(img, 1, code)
         if img.dtype.kind == "f":

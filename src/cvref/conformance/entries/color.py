@@ -55,10 +55,10 @@ _CIE_EXACT: dict[int, tuple[tuple[int, ...], tuple[str, ...]]] = {
     **{c: ((3,), ("uint8", "uint16", "float32")) for c in (34, 35)},
     **{c: ((3, 4), ("uint8", "float32")) for c in (44, 45)},
     **{c: ((3, 4), ("uint8",)) for c in (74, 75)},
+    **{c: ((3,), ("uint8",)) for c in (56, 57, 78, 79)},
 }
 # the Lab paths cvref does not reproduce bit for bit (entries opencv-lab-*)
 _CIE_APPROX: dict[str, dict[int, tuple[tuple[int, ...], tuple[str, ...]]]] = {
-    "lab8-inverse": {c: ((3,), ("uint8",)) for c in (56, 57, 78, 79)},
     "lab32-inverse": {c: ((3,), ("float32",)) for c in (56, 57, 78, 79)},
     "lrgb32": {c: ((3, 4), ("float32",)) for c in (74, 75)},
 }
@@ -71,6 +71,8 @@ def _cie_cases(draw: st.DrawFn, codes: dict[int, tuple[tuple[int, ...], tuple[st
     img = draw(images(dtypes=dtypes, channels=channels, overrange=True, nonfinite=code < 36))
     if img.dtype == np.float32 and code in (56, 57, 78, 79):  # L*a*b*, out of gamut too
         img = img * np.array([100, 254, 254], np.float32) - np.array([0, 127, 127], np.float32)
+    if code in (34, 35, 56, 57, 78, 79):  # inverses: dstCn=4 adds an opaque alpha
+        return Case((img, code), {"dstCn": draw(st.sampled_from([0, 3, 4]))})
     return Case((img, code))
 
 
@@ -168,19 +170,6 @@ register(
         "opencv",
         CV + "cvtColor",
         "cv2.cvtColor",
-        lambda: _cie_cases(_CIE_APPROX["lab8-inverse"]),
-        variant="opencv-lab8-inverse",
-        tier=Lsb(3, 0.03),
-        reason="8-bit Lab -> RGB: OpenCV's integer tables (L -> Y, a/b -> X/Z, inverse "
-        "gamma) are not reproduced; cvref models them with 14-bit XYZ and a 12-bit gamma "
-        "index. Measured on all 2^24 inputs: 97.75% of values exact, max 3 (sRGB codes); "
-        "98.39%, max 1 (linear codes)",
-    ),
-    Entry(
-        "cvtColor",
-        "opencv",
-        CV + "cvtColor",
-        "cv2.cvtColor",
         lambda: _cie_cases(_CIE_APPROX["lab32-inverse"]),
         variant="opencv-lab32-inverse",
         tier=Close(rtol=0, atol=1e-4),
@@ -195,10 +184,12 @@ register(
         "cv2.cvtColor",
         lambda: _cie_cases(_CIE_APPROX["lrgb32"]),
         variant="opencv-lrgb32",
-        tier=Close(rtol=0, atol=0.03),
-        reason="float32 linear RGB -> Lab: OpenCV's cube root is a spline in the vector body "
-        "and cv::cubeRoot (not correctly rounded) in the row tail; cvref rounds the cube "
-        "root correctly. Measured: 56% of values exact, max 0.026",
+        tier=Close(rtol=0, atol=2e-4),
+        reason="float32 linear RGB -> Lab: in blocks of 8 pixels OpenCV takes f from a cubic "
+        "spline over 1024 intervals of [0, 1.5] (with the old constants 0.008856, 7.787) whose "
+        "node values sit within 1 ulp of the cube root in a pattern not found (cvref rounds "
+        "them toward zero, right for 78% of the nodes probed); the W % 8 tail uses "
+        "cv::cubeRoot, not correctly rounded. Measured: 62.7% of values exact, max 1.87e-4",
     ),
     Entry(
         "rgb_to_gray",
