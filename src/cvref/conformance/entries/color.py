@@ -296,6 +296,7 @@ register(
         tier=Close(rtol=0, atol=1e-12),
         reason="the same CIE formula and constants (216/24389, 24389/27) and the same white "
         "from (0.3127, 0.3290); operation order differs: measured 1.7e-13",
+        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
     ),
     Entry(
         "xyz_to_luv",
@@ -305,6 +306,7 @@ register(
         _XYZ,
         tier=Close(rtol=0, atol=1e-12),
         reason="same formula and white; operation order differs: measured 2.3e-13",
+        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
     ),
     Entry(
         "xyz_to_lab",
@@ -316,6 +318,7 @@ register(
         reason="scikit-image's white is (0.95047, 1, 1.08883) (given here too) but it uses the "
         "rounded constants 0.008856 and 7.787 instead of 216/24389 and 24389/27 / 116: a jump "
         "of up to 1.8e-4 in L*a*b* near the linear segment",
+        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
     ),
     Entry(
         "delta_e",
@@ -345,6 +348,11 @@ register(
         _LAB_PAIRS,
         tier=Close(rtol=0, atol=1e-12),
         reason="CIEDE2000 in both, different operation order: measured 1.3e-13",
+        bench=Bench(
+            lambda i: Case((i.reshape(-1, 3)[:100000], i.reshape(-1, 3)[::-1][:100000])),
+            dtypes=("float64",),
+            channels=(3,),
+        ),
     ),
     Entry(
         "rgb_to_xyz",
@@ -356,6 +364,7 @@ register(
         reason="colour's sRGB_to_XYZ uses the 4-decimal IEC 61966-2-1 matrix (0.4124, 0.3576, "
         "...); cvref derives the matrix from the primaries and D65 to full precision. Bound: "
         "three entries rounded at the 4th decimal, 3 x 5e-5; measured 6.2e-5",
+        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
     ),
 )
 
@@ -437,6 +446,7 @@ register(
         _rgb(("float64",)),
         tier=Close(rtol=0, atol=4.5e-16),
         reason="the same sector formula in float64, another operation order: measured 2.2e-16",
+        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
     ),
     Entry(
         "rgb_to_hls",
@@ -448,6 +458,7 @@ register(
         tier=Close(rtol=0, atol=4.5e-16),
         reason="colour's RGB_to_HSL is (H, S, L), compared after reordering ours; another "
         "operation order in float64: measured 3.3e-16",
+        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
     ),
 )
 
