@@ -490,6 +490,18 @@ def delta_e(lab1: ArrayLike, lab2: ArrayLike, *, method: str = "CIE 2000") -> ND
     b = np.asarray(colour_image(lab2, "lab2", channels=(3,)), dtype=np.float64)
     if m == "CIE 1976":
         return np.sqrt(np.sum((a - b) ** 2, axis=-1))
+    if a.shape == b.shape and a.ndim > 1:  # element-wise: in cache-sized bands of pairs
+        pairs = np.concatenate([a.reshape(-1, 3), b.reshape(-1, 3)], axis=1)
+
+        def kernel(block: NDArray, out: NDArray) -> None:
+            out[:, 0] = _ciede2000(block[:, :3], block[:, 3:])
+
+        return pixel_bands(pairs, kernel, np.float64, 1).reshape(a.shape[:-1])
+    return _ciede2000(a, b)
+
+
+def _ciede2000(a: NDArray, b: NDArray) -> NDArray:
+    """CIEDE2000 of float64 L*a*b* arrays (kL = kC = kH = 1)."""
     l1, a1, b1 = a[..., 0], a[..., 1], a[..., 2]
     l2, a2, b2 = b[..., 0], b[..., 1], b[..., 2]
     c_mean = (np.hypot(a1, b1) + np.hypot(a2, b2)) / 2

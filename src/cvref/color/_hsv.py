@@ -243,15 +243,15 @@ def _tables_kernel(order: tuple[int, int, int], scale: int, hls: bool) -> Callab
         d = vmax - vmin
         # the row of the maximal channel, chosen by 0/1 multiples (exact in integers;
         # masked copies cost a few ns an element on random masks)
-        r16, g16, b16 = (p.astype(np.int16) for p in (r, g, b))
-        num = r16 - g16
+        i16 = np.int16
+        num = np.subtract(r, g, dtype=i16)
         num += 2 * 511 + 255
-        other = b16 - r16
+        other = np.subtract(b, r, dtype=i16)
         other += 511 + 255
         other -= num
         other *= vmax == g
         num += other
-        np.subtract(g16, b16, out=other)
+        np.subtract(g, b, out=other, dtype=i16)
         other += 255
         other -= num
         other *= vmax == r

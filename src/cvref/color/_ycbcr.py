@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.dtypes import is_integer
 from cvref._core.validate import check_choice
-from cvref.color._common import colour_image, map_pixels, rgb_planes, to_dtype, unit_scale
+from cvref.color._common import colour_image, map_pixels, pixel_bands, store, unit_scale
 
 __all__ = ["YCBCR_STANDARDS", "rgb_to_ycbcr", "ycbcr_to_rgb"]
 
@@ -92,15 +94,27 @@ def rgb_to_ycbcr(
     y0, ys, c0, cs = _levels(img.dtype, full_range)
     check_choice(channel_order, "channel_order", ("rgb", "bgr"))
 
-    def formula(block: NDArray) -> NDArray:
-        r, g, b = (p / scale for p in rgb_planes(block, channel_order))
-        y = kr * r + kg * g + kb * b
-        pb = (b - y) / (2 * (1 - kb))
-        pr = (r - y) / (2 * (1 - kr))
-        out = np.stack([y0 + ys * y, c0 + cs * pb, c0 + cs * pr], axis=-1)
-        return to_dtype(out, img.dtype)
+    order = (0, 1, 2) if channel_order == "rgb" else (2, 1, 0)
 
-    return map_pixels(img, formula, img.dtype)
+    def kernel(block: NDArray, out: NDArray) -> None:
+        r, g, b = (np.divide(block[:, j], scale, dtype=np.float64) for j in order)
+        y = kr * r
+        g *= kg
+        y += g
+        np.multiply(b, kb, out=g)
+        y += g
+        b -= y  # Pb = (B - Y') / (2 (1 - Kb)), Pr likewise
+        b /= 2 * (1 - kb)
+        r -= y
+        r /= 2 * (1 - kr)
+        for i, (plane, offset, span) in enumerate(((y, y0, ys), (b, c0, cs), (r, c0, cs))):
+            plane *= span
+            plane += offset
+            store(out, i, plane)
+
+    if img.ndim == 1:
+        return map_pixels(img, lambda blk: _whole(blk, kernel, img.dtype), img.dtype)
+    return pixel_bands(img, kernel, img.dtype)
 
 
 def ycbcr_to_rgb(
@@ -132,18 +146,36 @@ def ycbcr_to_rgb(
     scale = unit_scale(img.dtype)
     check_choice(channel_order, "channel_order", ("rgb", "bgr"))
 
-    def formula(block: NDArray) -> NDArray:
-        planes = block.astype(np.float64)
-        y = (planes[..., 0] - y0) / ys
-        pb = (planes[..., 1] - c0) / cs
-        pr = (planes[..., 2] - c0) / cs
-        r = y + 2 * (1 - kr) * pr
-        b = y + 2 * (1 - kb) * pb
-        g = (y - kr * r - kb * b) / kg
-        rgb = (r, g, b) if channel_order == "rgb" else (b, g, r)
-        return to_dtype(np.stack(rgb, axis=-1) * scale, img.dtype)
+    def kernel(block: NDArray, out: NDArray) -> None:
+        y, pb, pr = (block[:, i].astype(np.float64) for i in range(3))
+        y -= y0
+        y /= ys
+        pb -= c0
+        pb /= cs
+        pr -= c0
+        pr /= cs
+        r = 2 * (1 - kr) * pr
+        r += y
+        b = 2 * (1 - kb) * pb
+        b += y
+        g = kr * r  # G = (Y' - Kr R - Kb B) / Kg
+        np.subtract(y, g, out=g)
+        pb = kb * b
+        g -= pb
+        g /= kg
+        for i, plane in enumerate((r, g, b) if channel_order == "rgb" else (b, g, r)):
+            plane *= scale
+            store(out, i, plane)
 
-    return map_pixels(img, formula, img.dtype)
+    if img.ndim == 1:
+        return map_pixels(img, lambda blk: _whole(blk, kernel, img.dtype), img.dtype)
+    return pixel_bands(img, kernel, img.dtype)
+
+
+def _whole(block: NDArray, kernel: Callable[[NDArray, NDArray], None], dtype: np.dtype) -> NDArray:
+    out = np.empty(block.shape, dtype)
+    kernel(block, out)
+    return out
 
 
 for _f in (rgb_to_ycbcr, ycbcr_to_rgb):
