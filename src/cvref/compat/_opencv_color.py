@@ -40,6 +40,7 @@ from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32
 from cvref._core.validate import check_array
 from cvref.color._bayer import _sites
+from cvref.color._common import pixel_bands, weighted_sum
 from cvref.compat import _opencv_lab
 from cvref.compat._opencv_hsv import FORWARD, INVERSE, cvt_hexcone
 from cvref.compat._opencv_lab import *  # noqa: F403 (the XYZ and Lab codes)
@@ -297,9 +298,7 @@ def cvtColor(
     if code in _TO_GRAY:
         n, bgr = _TO_GRAY[code]
         _channels(img, n, code)
-        c = img.astype(np.int64)
-        r, g, b = (c[..., 2], c[..., 1], c[..., 0]) if bgr else (c[..., 0], c[..., 1], c[..., 2])
-        return _into(dst, _sat(_descale(r * 9798 + g * 19235 + b * 3735, 15), img.dtype))
+        return _into(dst, _gray_fixed(img, bgr))
     half_range = 128 if img.dtype == np.uint8 else 32768
     if code in _FORWARD:
         kind, bgr = _FORWARD[code]
@@ -411,6 +410,25 @@ def _bayer_gray(raw: NDArray, sensor: str) -> NDArray:
     t = np.where(green, 4 * weight[1] * c + 2 * k_row * we + 2 * k_other * ns, t)
     out[1:-1, 1:-1] = ((t + (1 << 15)) >> 16).astype(raw.dtype)
     return _copy_borders(out)
+
+
+def _gray_fixed(img: NDArray, bgr: bool) -> NDArray:
+    """``(R 9798 + G 19235 + B 3735 + 2**14) >> 15``, by exact float arithmetic.
+
+    The sum is an integer below 2^24 (8 bits) or 2^53 (16 bits), held exactly in
+    float32 / float64; scaling by 2^-15 and adding 0.5 are exact too, so the floor is
+    OpenCV's rounding shift. The weights sum to 2^15: no saturation is needed.
+    """
+    ct = np.float32 if img.dtype == np.uint8 else np.float64
+    weights = np.array([3735, 19235, 9798] if bgr else [9798, 19235, 3735], ct)
+
+    def kernel(block: NDArray, out: NDArray) -> None:
+        y = weighted_sum(block[:, :3].astype(ct), weights)
+        y *= ct(2.0**-15)
+        y += ct(0.5)
+        out[:, 0] = np.floor(y, out=y)
+
+    return pixel_bands(img, kernel, img.dtype, channels=1)[..., 0]
 
 
 def _into(dst: NDArray | None, out: NDArray) -> NDArray:
