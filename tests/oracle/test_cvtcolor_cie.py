@@ -82,18 +82,13 @@ CASES = [
     for channels in ((3, 4) if code in lab.FOUR_CHANNEL_CODES else (3,))
 ]
 # Measured (max |d|, fraction differing) on these inputs where the model is not exact:
-# LRGB2Lab: the 8-pixel vector body evaluates a cubic spline whose node values lie within
-# 1 ulp of the cube root in a pattern not reproduced, and the row tail uses cv::cubeRoot,
-# which is not correctly rounded (measured 1.87e-4 and 37.3%); float Lab -> RGB: the
-# operation order is not matched and OpenCV interpolates the sRGB encoding (measured
-# 7.9e-5 and 24.5% for sRGB, 3.1e-6 and 21.3% for linear).
+# LRGB2Lab's row tail (the last W % 8 pixels) takes cv::cubeRoot, which is not correctly
+# rounded; the model takes the correctly rounded cube root (measured max 1.68e-4, 15.1-15.6%
+# of the values; widths divisible by 8 are exact). Everything else is exact, the float
+# Lab -> RGB codes included.
 FLOAT_BOUNDS = {
-    74: (2e-4, 0.38),
-    75: (2e-4, 0.38),
-    56: (1e-4, 0.26),
-    57: (1e-4, 0.26),
-    78: (4e-6, 0.23),
-    79: (4e-6, 0.23),
+    74: (1.7e-4, 0.16),
+    75: (1.7e-4, 0.16),
 }
 
 
@@ -112,17 +107,36 @@ def test_random_images_of_many_widths(code, dtype, channels):
         assert (worst, fraction) == (0.0, 0.0)
 
 
-def test_lrgb2lab_body_is_the_spline_model():
-    """Away from the row tail, and with the inputs below 0.008856 where the spline is of the
-    linear segment, the model is close to exact; the bound covers the kink at the threshold."""
+@pytest.mark.parametrize("code", [74, 75, *INVERSE_LAB], ids=lambda c: NAMES[c])
+def test_float_lab_vector_blocks_are_exact(code):
+    """Rows of a multiple of 8 pixels are all vector blocks (cube-root and sRGB splines):
+    exact on random values, near black (the linear segment and its kink), near white."""
     rng = np.random.default_rng(7)
-    src = rng.uniform(0, 1, (16, 64, 3)).astype(np.float32)
-    got, want = lab.cvt_cie(src, lab.COLOR_LRGB2Lab), cv2.cvtColor(src, lab.COLOR_LRGB2Lab)
-    assert np.abs(got - want).max() <= 2e-4
-    # the old exact-cbrt model (no spline) is off by 1e-2 near the threshold
-    low = np.full((1, 8, 3), 0.0075, np.float32)
-    low[0, :, 0] = np.linspace(0.0070, 0.0085, 8)
-    assert np.abs(lab.cvt_cie(low, 75) - cv2.cvtColor(low, 75)).max() <= 2e-4
+    if code in INVERSE_LAB:
+        planes = [rng.uniform(-20, 120, (64, 512)), rng.uniform(-160, 160, (2, 64, 512))]
+        sources = [np.stack([planes[0], *planes[1]], -1)]
+        near_black = [rng.uniform(0, 12, (64, 512)), *rng.uniform(-3, 3, (2, 64, 512))]
+        sources.append(np.stack(near_black, -1))
+    else:
+        ranges = ((-0.2, 1.2), (0, 0.05), (0.97, 1.01))
+        sources = [rng.uniform(lo, hi, (64, 512, 3)) for lo, hi in ranges]
+    for src in sources:
+        src = src.astype(np.float32)
+        assert np.array_equal(lab.cvt_cie(src, code), cv2.cvtColor(src, code))
+
+
+@pytest.mark.parametrize("code", [45, 57, 79], ids=lambda c: NAMES[c])
+def test_float_nan_and_infinity_as_opencv(code):
+    """NaN clips to 1 (0 in the vector blocks of the sRGB forward LUT path); W = 12 has
+    one 8-pixel block and a 4-pixel tail."""
+    values = [np.nan, np.inf, -np.inf, 0.0, -0.0, 0.5, 50.0, 1e30]
+    grid = np.array(np.meshgrid(values, values, values), np.float32).reshape(3, -1).T
+    src = np.concatenate([grid, grid[:88]]).reshape(-1, 12, 3)
+    if code == 45:
+        src = src / np.float32(100)
+    with np.errstate(invalid="ignore", over="ignore"):
+        got, want = lab.cvt_cie(src, code), cv2.cvtColor(src, code)
+    assert np.array_equal(got, want, equal_nan=True)
 
 
 @pytest.mark.parametrize("code", INVERSE_XYZ + INVERSE_LAB, ids=lambda c: NAMES[c])

@@ -31,7 +31,8 @@ float64 raise TypeError for Lab, float64 for XYZ. IPP is not used by any of thes
   ``i/16384*256 - 128`` in float32. The table is the float32 formula (decoding in
   double rounded to float32, ``(v2 m2 + v1 m1) + v0 m0`` with m = M/white in float32,
   cube root in double rounded to float32) except 70 entries that OpenCV's SoftFloat
-  rounds the other way; those are listed in ``_LUT_FIXES``.
+  rounds the other way; those are listed in ``_LUT_FIXES``. A NaN input channel counts as
+  0 in the 8-pixel vector blocks of a row and as 1 in its ``W % 8`` tail.
 - Lab 8U inverse (all 2^24 byte triples, every code), integer tables in 2**14 units:
   ``Y = RHE(2**14 y(L))`` and ``fY = RHE(2**14 (L* + 16) / 116)`` with ``L* = 100 L / 255``
   (y linear at L* <= 8); ``fX = fY + (a 2**14) // 500 - 4194`` (one exception: a = 69
@@ -39,21 +40,27 @@ float64 raise TypeError for Lab, float64 for XYZ. IPP is not used by any of thes
   for v <= 3390 (C's truncating division) else ``((v v >> 14) v) >> 14``; then
   ``i = clip(DESC(sum RHE(4096 M^-1 white) (X, Y, Z), 14), 0, 4095)`` and the 4096-entry
   output table ``RHE(255 enc(i / 4096))`` (sRGB) or ``(255 i) >> 12`` (linear).
+- Lab 32F inverse, every code and width: rows in blocks of 8 pixels and a ``W % 8`` tail.
+  ``y = L / 903.3``, ``fy = 7.787 y + 16/116`` at ``L <= 8``, else ``fy = (L + 16) / 116``,
+  ``y = fy**3``; ``fx = a / 500 + fy``, ``fz = fy - b / 200``; f^-1 ``f**3`` above
+  f32(6/29), else ``(f - 16/116) / 7.787``; ``k = f32(M^-1 white)``; the blocks multiply by
+  float32 reciprocals and sum ``(z k2 + y k1) + x k0``, the tail divides and sums
+  ``(x k0 + y k1) + z k2`` (nothing fused); clip to [0, 1] (NaN gives 1); the sRGB codes
+  then evaluate a float32 natural cubic spline of the encoding over 1024 intervals of
+  [0, 1] (`_srgb_spline`).
+- Lab 32F forward, linear codes, in the 8-pixel blocks: inputs clipped to [0, 1],
+  ``(x2 m2 + x1 m1) + x0 m0``, f of every value from a natural cubic spline over 1024
+  intervals of [0, 1.5] (`_cbrt_spline`: nodes 0..6 ``fma(x, 841/108, 16/116)``, nodes
+  7..691 probed black-box, ``_CBRT_NODE_OFFSETS``), ``L = 903.3 Y`` at or below 0.008856.
 
-**Not exact** (closest model found; measured tiers in the test file):
+**Not exact** (measured in ``tests/oracle/test_cvtcolor_cie.py``):
 
-- Lab 32F forward, linear codes (LRGB2Lab): inputs clipped to [0, 1]. Blocks of 8
-  pixels (``j < 8 (W // 8)``): ``(x2 m2 + x1 m1) + x0 m0``, then f of every value from a
-  natural cubic spline over 1024 intervals of [0, 1.5] through the f function with the
-  old constants (0.008856, 7.787, 16/116), ``L = 903.3 Y`` at or below 0.008856. OpenCV's
-  spline nodes lie within 1 ulp of the cube root in a pattern not reproduced (rounding
-  toward zero matches 78% of the 656 nodes probed). The last ``W % 8`` pixels use
-  ``(x0 m0 + x1 m1) + x2 m2`` and ``cv::cubeRoot``, which is not correctly rounded; the
-  model takes the correctly rounded cube root. Random images: 63% of the values exact,
-  max |d| 1.9e-4.
-- Lab 32F inverse: float32 formula with the white folded into M^-1, output clipped to
-  [0, 1]; sRGB encoding in double (OpenCV interpolates it). About 75% of the values
-  exact, max |d| 8e-5 (sRGB); 79%, max 3.2e-6 (linear).
+- Lab 32F forward, linear codes, the last ``W % 8`` pixels of a row: ``(x0 m0 + x1 m1) +
+  x2 m2`` and the exact constants, exact except the cube root: OpenCV takes
+  ``cv::cubeRoot``, which is not correctly rounded (it agrees with the correctly rounded
+  cube root the model uses on 73-76% of arguments). Random images of widths 1..1001 in
+  [-0.5, 1.5] (the test set): 84.4-84.9% of the values exact, max |d| 1.68e-4; widths
+  divisible by 8: exact.
 
 The inverse codes take ``dst_cn=4`` (OpenCV's ``dstCn``) and append an opaque alpha; the
 forward codes ignore it, as OpenCV does.
@@ -209,6 +216,11 @@ def _descale(x: NDArray, n: int) -> NDArray:
     return (x + (1 << (n - 1))) >> n
 
 
+def _clip01(x: NDArray[np.float32]) -> NDArray[np.float32]:
+    """Clip to [0, 1] as OpenCV's float Lab kernels do: NaN becomes 1."""
+    return np.where(np.isnan(x), _F32(1), np.clip(x, _F32(0), _F32(1)))
+
+
 def _srgb_decode(x: NDArray) -> NDArray[np.float64]:
     x = np.asarray(x, np.float64)
     return np.where(x <= 0.04045, x / 12.92, ((x + 0.055) / 1.055) ** 2.4)
@@ -313,9 +325,12 @@ def _lab8(img: NDArray, bgr: bool, srgb: bool) -> NDArray[np.uint8]:
 def _lab32_interpolated(img: NDArray, bgr: bool) -> NDArray[np.float32]:
     lut = _lab_lut33()
     r, g, b = _rgb(img, bgr)
+    # NaN: 1 in the row tail (W % 8 pixels), 0 in the 8-pixel vector blocks
+    nan_value = np.where(np.arange(img.shape[1]) < 8 * (img.shape[1] // 8), _F32(0), _F32(1))
     with np.errstate(invalid="ignore"):
         ci = [
-            np.rint(np.clip(p, _F32(0), _F32(1)) * _F32(16384)).astype(np.int32) for p in (b, g, r)
+            np.rint(np.where(np.isnan(p), nan_value, _clip01(p)) * _F32(16384)).astype(np.int32)
+            for p in (b, g, r)
         ]
     cell = [c >> 9 for c in ci]
     frac = [(c >> 5) & 15 for c in ci]
@@ -340,22 +355,33 @@ def _lab32_interpolated(img: NDArray, bgr: bool) -> NDArray[np.float32]:
     )
 
 
-@functools.cache
-def _cbrt_spline() -> NDArray[np.float32]:
-    """(1024, 4) float32 cubic coefficients (c0..c3, in t = 1024 x / 1.5 - i) of the natural
-    spline through the Lab f function (old constants) at x_i = 1.5 i / 1024.
+# OpenCV's cube-root spline nodes 7..691 (x_i = 1.5 i / 1024) relative to the correctly rounded
+# float32 cube root: "0" equal, "-" one ulp below. Probed black-box (see the oracle notes):
+# nodes 7..682 from inputs whose Y and Z (or Y and X) are exactly x_i and x_(i+1) (u = 0, so
+# the b (a) output is 200 (500) times the node difference, exact in float32, and L gives the
+# node itself), solved as one chain; nodes 683..691 fitted to near-white inputs.
+_CBRT_NODE_OFFSETS = (
+    "0--0---00----0-000000----0---------0-000000-000-00--0-------0-----0---0000000---"
+    "--0-0--0-------00-000-00-000000000--0-0----000--0--0-0------00------00---0----00"
+    "---00--0000--0000000000-000-0-0-000000000000000000-0-0-00-000000--0--000---0---0"
+    "--0--0-0-0--------0-------0-0---0-------------00-------0-----000--0-------0-0---"
+    "--0-00-0-00-0-0-0--0000-000--0-0000-000000000000-00000000000000000000000--00000-"
+    "0000000-0000-000000000000-0-000--0--0000-000-0000---00000-0-----00---00-0-------"
+    "----00--------------0-----------0----------------0------------------------------"
+    "------00---00--0-0-000-00--000000--0-0000---0000000-0-000000-0000000000000000000"
+    "000000000000000000000-000-----------0-000--00"
+)
 
-    The node values are ``f32(cbrt(x_i))`` rounded toward zero: OpenCV's own nodes lie within
-    1 ulp of the cube root (probed at 656 nodes; this rule matches 78% of them).
+
+def _natural_spline(f: NDArray[np.float32]) -> NDArray[np.float32]:
+    """(n, 4) float32 coefficients (c0..c3, in u = cell fraction) of the natural cubic spline
+    through the n + 1 equally spaced values `f`, solved in float32 as OpenCV does.
+
+    ``c2`` (= f''/2) from ``c2[i-1] + 4 c2[i] + c2[i+1] = 3 (f[i+1] - 2 f[i] + f[i-1])`` with
+    ``c2[0] = c2[n] = 0`` (forward elimination with pivots ``1 / (4 - p)``, back substitution),
+    ``c1 = f[i+1] - f[i] - (c2[i+1] + 2 c2[i]) / 3``, ``c3 = (c2[i+1] - c2[i]) / 3`` (divisions,
+    not products with f32(1/3): those leave about 1e-4 of the LRGB2Lab values 1 ulp off).
     """
-    x = np.arange(1025) * (1.5 / 1024)
-    root = np.cbrt(x)
-    nearest = root.astype(_F32)
-    down = np.where(nearest > root, np.nextafter(nearest, _F32(0)), nearest)
-    xf = x.astype(_F32)
-    linear = xf * _F32(7.787) + _F32(16 / 116)
-    f = np.where(xf > _F32(_LAB_THRESHOLD_OLD), down, linear).astype(_F32)
-    # c = f''/2 from c[i-1] + 4 c[i] + c[i+1] = 3 (f[i+1] - 2 f[i] + f[i-1]), c[0] = c[n] = 0
     n = f.size - 1
     pivot, rhs = np.zeros(n, _F32), np.zeros(n, _F32)
     for i in range(1, n):
@@ -363,22 +389,50 @@ def _cbrt_spline() -> NDArray[np.float32]:
         pivot[i] = _F32(1) / (_F32(4) - pivot[i - 1])
         rhs[i] = (second - rhs[i - 1]) * pivot[i]
     tab = np.zeros((n, 4), _F32)
-    third, c_next = _F32(1 / 3), _F32(0)
+    c_next = _F32(0)
     for i in range(n - 1, -1, -1):
         c = rhs[i] - pivot[i] * c_next if i else _F32(0)
-        b = f[i + 1] - f[i] - (c_next + c * _F32(2)) * third
-        tab[i] = (f[i], b, c, (c_next - c) * third)
+        b = f[i + 1] - f[i] - (c_next + c * _F32(2)) / _F32(3)
+        tab[i] = (f[i], b, c, (c_next - c) / _F32(3))
         c_next = c
     return tab
 
 
-def _lab_f_spline(t: NDArray[np.float32]) -> NDArray[np.float32]:
-    tab = _cbrt_spline()
-    scaled = t * _F32(1024 / 1.5)
-    cell = np.clip(np.floor(scaled), 0, 1023).astype(np.intp)
+def _spline_eval(x: NDArray[np.float32], tab: NDArray[np.float32], scale: float) -> NDArray:
+    """The spline `tab` at ``u = x f32(scale)`` (cell ``floor(u)`` clamped to the table,
+    unfused Horner in the fraction)."""
+    scaled = x * _F32(scale)
+    cell = np.clip(np.floor(scaled), 0, len(tab) - 1).astype(np.intp)
     frac = scaled - cell.astype(_F32)
     c = tab[cell]
     return ((c[..., 3] * frac + c[..., 2]) * frac + c[..., 1]) * frac + c[..., 0]
+
+
+@functools.cache
+def _cbrt_spline() -> NDArray[np.float32]:
+    """(1024, 4) spline of the Lab f function at x_i = 1.5 i / 1024 (LRGB2Lab vector body).
+
+    Nodes 0..6 (below 0.008856): ``fma(x_i, f32(841/108), f32(16/116))`` (the exact slope,
+    fused); nodes 7..691: the float32 cube root with the probed offsets of
+    `_CBRT_NODE_OFFSETS`; nodes 692..1024 (above every reachable value; they change the
+    spline at x <= 1 by far less than an ulp): the cube root rounded toward zero.
+    """
+    x = np.arange(1025) * (1.5 / 1024)
+    root = np.cbrt(x)
+    nearest = root.astype(_F32)
+    f = np.where(nearest > root, np.nextafter(nearest, _F32(0)), nearest)
+    probed = nearest[7:692]
+    below = np.frombuffer(_CBRT_NODE_OFFSETS.encode(), np.uint8) == ord("-")
+    f[7:692] = np.where(below, np.nextafter(probed, _F32(0)), probed)
+    f[:7] = fma32(x[:7].astype(_F32), _F32(_LAB_SLOPE), _F32(16 / 116))
+    return _natural_spline(f)
+
+
+@functools.cache
+def _srgb_spline() -> NDArray[np.float32]:
+    """(1024, 4) spline of the sRGB encoding at i / 1024 (the float Lab -> RGB output):
+    nodes ``f32(enc(i / 1024))`` with the encoding in double."""
+    return _natural_spline(_srgb_encode(np.arange(1025) / 1024).astype(_F32))
 
 
 def _lab32_direct(img: NDArray, bgr: bool) -> NDArray[np.float32]:
@@ -393,7 +447,7 @@ def _lab32_direct(img: NDArray, bgr: bool) -> NDArray[np.float32]:
     if bgr:
         m = m[:, ::-1]
     with np.errstate(invalid="ignore", over="ignore"):
-        clipped = np.clip(img[..., :3], _F32(0), _F32(1))  # OpenCV clips here too
+        clipped = _clip01(img[..., :3])  # OpenCV clips here too
         x0, x1, x2 = clipped[..., 0], clipped[..., 1], clipped[..., 2]
         xyz = [(x0 * m[i, 0] + x1 * m[i, 1]) + x2 * m[i, 2] for i in range(3)]
         threshold = _F32(_LAB_THRESHOLD)
@@ -413,7 +467,8 @@ def _lab32_direct(img: NDArray, bgr: bool) -> NDArray[np.float32]:
         if body:
             c0, c1, c2 = x0[:, :body], x1[:, :body], x2[:, :body]
             xyz = [(c2 * m[i, 2] + c1 * m[i, 1]) + c0 * m[i, 0] for i in range(3)]
-            f = [_lab_f_spline(t) for t in xyz]
+            tab = _cbrt_spline()
+            f = [_spline_eval(t, tab, 1024 / 1.5) for t in xyz]
             old = _F32(_LAB_THRESHOLD_OLD)
             lightness = np.where(xyz[1] > old, _F32(116) * f[1] - _F32(16), _F32(903.3) * xyz[1])
             out[:, :body] = np.stack(
@@ -422,27 +477,58 @@ def _lab32_direct(img: NDArray, bgr: bool) -> NDArray[np.float32]:
         return out
 
 
-def _lab_to_xyz(lightness: NDArray, a: NDArray, b: NDArray) -> tuple[NDArray, NDArray, NDArray]:
-    """(X/Xn, Y, Z/Zn) from L*, a*, b* in the dtype of the inputs."""
-    dt = lightness.dtype.type
-    fy = (lightness + dt(16)) * dt(1 / 116)
-    fx = fy + a * dt(1 / 500)
-    fz = fy - b * dt(1 / 200)
+def _lab_to_xyz(
+    lightness: NDArray[np.float32], a: NDArray[np.float32], b: NDArray[np.float32], *, body: bool
+) -> tuple[NDArray, NDArray, NDArray]:
+    """(X/Xn, Y, Z/Zn) in float32 as OpenCV's float Lab -> RGB kernel computes them.
+
+    Vector body (``body=True``) multiplies by the float32 reciprocals 1/116, 1/500, 1/200,
+    1/903.3 and 1/7.787, the row tail divides by 116, 500, 200, 903.3 and 7.787. Both: at
+    ``L <= 8`` ``y = L / 903.3`` and ``fy = y 7.787 + 16/116``, else ``fy = (L + 16) / 116``
+    and ``y = fy fy fy``; ``fx = a / 500 + fy``, ``fz = fy - b / 200``; f^-1 is ``f f f``
+    above f32(6/29), else ``(f - 16/116) / 7.787``. Nothing is fused.
+    """
+    if body:
+
+        def divide(x: NDArray, d: float) -> NDArray:
+            return x * _F32(1 / d)
+    else:
+
+        def divide(x: NDArray, d: float) -> NDArray:
+            return x / _F32(d)
+
+    y_low = divide(lightness, 903.3)
+    fy_high = divide(lightness + _F32(16), 116)
+    high = lightness > _F32(8)
+    fy = np.where(high, fy_high, y_low * _F32(7.787) + _F32(16 / 116))
+    y = np.where(high, fy_high * fy_high * fy_high, y_low)
 
     def finv(f: NDArray) -> NDArray:
-        return np.where(f > dt(6 / 29), f * f * f, (f - dt(16 / 116)) * dt(108 / 841))
+        return np.where(f > _F32(6 / 29), f * f * f, divide(f - _F32(16 / 116), 7.787))
 
-    y = np.where(lightness > dt(8), fy * fy * fy, lightness * dt(1 / _LAB_KAPPA))
-    return finv(fx), y, finv(fz)
+    return finv(divide(a, 500) + fy), y, finv(fy - divide(b, 200))
 
 
 def _lab32_inverse(img: NDArray, bgr: bool, srgb: bool) -> NDArray[np.float32]:
+    """Float32 Lab -> (linear or sRGB) RGB: 8-pixel vector blocks and a ``W % 8`` row tail.
+
+    ``k = f32(M^-1 white)``; body ``(z k2 + y k1) + x k0``, tail ``(x k0 + y k1) + z k2``;
+    clipped to [0, 1]; sRGB output from the 1024-interval spline `_srgb_spline`.
+    """
     k = (_M_INV * _WHITE[None, :]).astype(_F32)
-    with np.errstate(invalid="ignore", over="ignore"):
-        x, y, z = _lab_to_xyz(img[..., 0], img[..., 1], img[..., 2])
-        planes = [(z * k[i, 2] + y * k[i, 1]) + x * k[i, 0] for i in range(3)]
-        rgb = np.clip(np.stack(planes[::-1] if bgr else planes, -1), _F32(0), _F32(1))
-        return _srgb_encode(rgb).astype(_F32) if srgb else rgb
+    lightness, a, b = img[..., 0], img[..., 1], img[..., 2]
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        x, y, z = _lab_to_xyz(lightness, a, b, body=False)
+        rgb = np.stack([(x * k[i, 0] + y * k[i, 1]) + z * k[i, 2] for i in range(3)], -1)
+        body = 8 * (img.shape[1] // 8)
+        if body:
+            x, y, z = _lab_to_xyz(lightness[:, :body], a[:, :body], b[:, :body], body=True)
+            planes = [(z * k[i, 2] + y * k[i, 1]) + x * k[i, 0] for i in range(3)]
+            rgb[:, :body] = np.stack(planes, -1)
+        rgb = _clip01(rgb)
+        if srgb:
+            rgb = _spline_eval(rgb, _srgb_spline(), 1024)
+        return rgb[..., ::-1] if bgr else rgb
 
 
 @functools.cache

@@ -55,11 +55,10 @@ _CIE_EXACT: dict[int, tuple[tuple[int, ...], tuple[str, ...]]] = {
     **{c: ((3,), ("uint8", "uint16", "float32")) for c in (34, 35)},
     **{c: ((3, 4), ("uint8", "float32")) for c in (44, 45)},
     **{c: ((3, 4), ("uint8",)) for c in (74, 75)},
-    **{c: ((3,), ("uint8",)) for c in (56, 57, 78, 79)},
+    **{c: ((3,), ("uint8", "float32")) for c in (56, 57, 78, 79)},
 }
 # the Lab paths cvref does not reproduce bit for bit (entries opencv-lab-*)
 _CIE_APPROX: dict[str, dict[int, tuple[tuple[int, ...], tuple[str, ...]]]] = {
-    "lab32-inverse": {c: ((3,), ("float32",)) for c in (56, 57, 78, 79)},
     "lrgb32": {c: ((3, 4), ("float32",)) for c in (74, 75)},
 }
 
@@ -68,7 +67,8 @@ _CIE_APPROX: dict[str, dict[int, tuple[tuple[int, ...], tuple[str, ...]]]] = {
 def _cie_cases(draw: st.DrawFn, codes: dict[int, tuple[tuple[int, ...], tuple[str, ...]]]):
     code = draw(st.sampled_from(sorted(codes)))
     channels, dtypes = codes[code]
-    img = draw(images(dtypes=dtypes, channels=channels, overrange=True, nonfinite=code < 36))
+    finite_only = code in (74, 75)  # the W % 8 tail of LRGB2Lab is not exact
+    img = draw(images(dtypes=dtypes, channels=channels, overrange=True, nonfinite=not finite_only))
     if img.dtype == np.float32 and code in (56, 57, 78, 79):  # L*a*b*, out of gamut too
         img = img * np.array([100, 254, 254], np.float32) - np.array([0, 127, 127], np.float32)
     if code in (34, 35, 56, 57, 78, 79):  # inverses: dstCn=4 adds an opaque alpha
@@ -170,26 +170,14 @@ register(
         "opencv",
         CV + "cvtColor",
         "cv2.cvtColor",
-        lambda: _cie_cases(_CIE_APPROX["lab32-inverse"]),
-        variant="opencv-lab32-inverse",
-        tier=Close(rtol=0, atol=1e-4),
-        reason="float32 Lab -> RGB: OpenCV interpolates the sRGB encoding and orders its "
-        "float32 products in a way not pinned down; cvref encodes in double. Measured: 75% "
-        "of values exact, max 8e-5 (sRGB); 79%, max 3.2e-6 (linear)",
-    ),
-    Entry(
-        "cvtColor",
-        "opencv",
-        CV + "cvtColor",
-        "cv2.cvtColor",
         lambda: _cie_cases(_CIE_APPROX["lrgb32"]),
         variant="opencv-lrgb32",
-        tier=Close(rtol=0, atol=2e-4),
-        reason="float32 linear RGB -> Lab: in blocks of 8 pixels OpenCV takes f from a cubic "
-        "spline over 1024 intervals of [0, 1.5] (with the old constants 0.008856, 7.787) whose "
-        "node values sit within 1 ulp of the cube root in a pattern not found (cvref rounds "
-        "them toward zero, right for 78% of the nodes probed); the W % 8 tail uses "
-        "cv::cubeRoot, not correctly rounded. Measured: 62.7% of values exact, max 1.87e-4",
+        tier=Close(rtol=0, atol=1.7e-4),
+        reason="float32 linear RGB -> Lab is exact in OpenCV's 8-pixel blocks (a natural cubic "
+        "spline of f over 1024 intervals, with probed node values); the last W % 8 pixels of "
+        "a row use cv::cubeRoot, which is not correctly rounded and agrees with the correctly "
+        "rounded cube root cvref uses on 73-76% of arguments. Measured: 84-85% of values "
+        "exact, max 1.68e-4; widths divisible by 8 are exact",
     ),
     Entry(
         "rgb_to_gray",
