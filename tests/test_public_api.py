@@ -9,6 +9,7 @@ import pytest
 MODULES = [
     "cvref",
     "cvref.color",
+    "cvref.geometry",
     "cvref.intensity",
     "cvref.quality",
     "cvref.compat.opencv",

@@ -8,7 +8,9 @@ Subpackages
 intensity
     Point operations: negative, tint, brightness, contrast, gamma, LUT, quantisation.
 color
-    Colour models: gray, Y'CbCr, CMY(K), sRGB transfer functions (more to come).
+    Colour models: gray, HSV/HLS, Y'CbCr, CMY(K), sRGB, XYZ, Lab, Luv, Delta E, Bayer.
+geometry
+    Transform matrices, warp_affine, warp_perspective, remap, resize, rotate, flip.
 quality
     MSE, RMSE, PSNR.
 compat
@@ -19,9 +21,17 @@ conformance
 ``import cvref`` needs NumPy only; no oracle is imported.
 """
 
-from cvref import color, intensity, quality
+from cvref import color, geometry, intensity, quality
 from cvref._core.errors import DegenerateInputError, ShapeError
 
-__all__ = ["DegenerateInputError", "ShapeError", "__version__", "color", "intensity", "quality"]
+__all__ = [
+    "DegenerateInputError",
+    "ShapeError",
+    "__version__",
+    "color",
+    "geometry",
+    "intensity",
+    "quality",
+]
 
 __version__ = "0.1.0"

@@ -44,6 +44,10 @@ from cvref._core.fma import fma32, fma64
 from cvref._core.validate import check_array, check_image, check_real
 from cvref.compat._opencv_color import *  # noqa: F403 (cvtColor and the COLOR_* codes)
 from cvref.compat._opencv_color import __all__ as _color_all
+from cvref.compat._opencv_geometry import *  # noqa: F403 (warps, maps, INTER_*/BORDER_* codes)
+from cvref.compat._opencv_geometry import __all__ as _geometry_all
+from cvref.compat._opencv_resize import *  # noqa: F403 (resize)
+from cvref.compat._opencv_resize import __all__ as _resize_all
 from cvref.intensity import apply_lut
 from cvref.intensity._clahe import _tiles, clip_histograms, interpolate_tiles, tile_histograms
 from cvref.intensity._histogram import count_levels
@@ -71,6 +75,8 @@ __all__ = [
     "normalize",
     "subtract",
     *_color_all,
+    *_geometry_all,
+    *_resize_all,
 ]
 
 # OpenCV's constants, same values.

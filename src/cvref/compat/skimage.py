@@ -63,6 +63,8 @@ from cvref.compat._skimage_color import (
     ycbcr2rgb,
     yuv2rgb,
 )
+from cvref.compat._skimage_geometry import *  # noqa: F403 (skimage.transform)
+from cvref.compat._skimage_geometry import __all__ as _geometry_all
 from cvref.intensity import apply_lut, negative
 
 __all__ = [
@@ -99,6 +101,7 @@ __all__ = [
     "xyz2rgb",
     "ycbcr2rgb",
     "yuv2rgb",
+    *_geometry_all,
 ]
 
 _DTYPES = (*SUPPORTED_DTYPES, np.dtype(bool))

@@ -1,0 +1,161 @@
+"""``cv2.resize`` (`cvref.compat.opencv.resize`) against OpenCV 5.1.
+
+Random size pairs in both forms: ``dsize`` (any output size, integer factors too) and
+``fx``/``fy`` (random factors and the simple ones 1/4 .. 4, whose sampling step is
+``1 / fx``, not src / dst). With IPP off every interpolation is OpenCV's own kernel;
+with IPP on (the default) 8U CUBIC and 32F LINEAR/CUBIC go to Intel IPP.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from hypothesis import strategies as st
+
+from cvref.conformance._registry import Bench, Case, Entry, register
+from cvref.conformance._tiers import Close, Lsb
+from cvref.conformance.strategies import images
+
+CV = "cvref.compat.opencv."
+_SIMPLE = (0.25, 1 / 3, 0.5, 2.0, 3.0, 4.0)
+
+
+@st.composite
+def _resize_cases(draw: st.DrawFn, interpolations: Sequence[int], dtypes: Sequence[str]) -> Case:
+    code = draw(st.sampled_from(list(interpolations)))
+    img = draw(images(dtypes=dtypes, channels=(1, 2, 3, 4)))
+    h, w = img.shape[:2]
+    form = draw(st.sampled_from(["dsize", "factor", "simple", "divide"]))
+    if form == "dsize":
+        dsize = (draw(st.integers(1, 60)), draw(st.integers(1, 60)))
+        return Case((img, dsize), {"interpolation": code}, label="dsize")
+    if form == "divide":  # integer downscale factors through dsize
+        k = draw(st.sampled_from([2, 3, 4]))
+        return Case((img, (max(1, w // k), max(1, h // k))), {"interpolation": code}, "divide")
+    pick = st.sampled_from(_SIMPLE) if form == "simple" else st.floats(0.2, 3.0)
+    fx, fy = draw(pick), draw(pick)
+    fx = max(fx, 0.51 / w)  # at least one output pixel
+    fy = max(fy, 0.51 / h)
+    return Case((img, None), {"fx": fx, "fy": fy, "interpolation": code}, label="fx/fy")
+
+
+def _cases(interpolations: Sequence[int], dtypes: Sequence[str]) -> Any:
+    return lambda: _resize_cases(interpolations, dtypes)
+
+
+def _no_ipp(src: np.ndarray, dsize: Any, **kwargs: Any) -> np.ndarray:
+    from cvref.compat import opencv
+
+    return opencv.resize(src, dsize, ipp=False, **kwargs)
+
+
+_ALL = (0, 1, 2, 3, 4, 5, 6)
+_U8_F32 = ("uint8", "float32")
+
+register(
+    Entry(
+        "resize",
+        "opencv",
+        CV + "resize",
+        "cv2.resize",
+        _cases((0, 1, 3, 4, 5, 6), ("uint8",)),
+        variant="cv2",
+        compat="resize",
+        reason="",
+        bench=Bench(lambda i: Case((i, (1280, 720))), dtypes=_U8_F32, channels=(1, 3)),
+    ),
+    Entry(
+        "resize",
+        "opencv",
+        CV + "resize",
+        "cv2.resize",
+        _cases((0, 3, 6), ("float32", "uint16")),
+        variant="cv2-float",
+    ),
+    Entry(
+        "resize",
+        "opencv",
+        _no_ipp,
+        "cv2.resize",
+        _cases(_ALL, ("uint8",)),
+        variant="cv2-ipp-off",
+        ipp=False,
+        examples=(
+            Case((np.arange(48, dtype=np.float32).reshape(4, 12), (6, 2)), {"interpolation": 1}),
+            Case((np.arange(60, dtype=np.uint8).reshape(5, 12), None), {"fx": 0.5, "fy": 0.5}),
+        ),
+    ),
+    Entry(
+        "resize",
+        "opencv",
+        _no_ipp,
+        "cv2.resize",
+        _cases((0, 1, 2, 3, 5, 6), ("float32",)),
+        variant="cv2-ipp-off-f32",
+        ipp=False,
+    ),
+    Entry(
+        "resize",
+        "opencv",
+        _no_ipp,
+        "cv2.resize",
+        _cases((0, 1, 3, 6), ("uint16",)),
+        variant="cv2-ipp-off-u16",
+        ipp=False,
+    ),
+    Entry(
+        "resize",
+        "opencv",
+        CV + "resize",
+        "cv2.resize",
+        _cases((2,), ("uint8",)),
+        variant="cv2-ipp-u8-cubic",
+        tier=Lsb(1, 0.04),
+        reason="with IPP on (OpenCV's default) 8U INTER_CUBIC runs in Intel IPP, whose rounding "
+        "is not public; cvref computes OpenCV's own kernel (exact with IPP off). Measured over "
+        "100 random size pairs: 2.5% of values differ, by one",
+    ),
+    Entry(
+        "resize",
+        "opencv",
+        CV + "resize",
+        "cv2.resize",
+        _cases((1, 2, 5), ("float32",)),
+        variant="cv2-ipp-f32",
+        tier=Close(rtol=0, atol=4e-6),
+        reason="with IPP on (OpenCV's default) 32F INTER_LINEAR (also INTER_LINEAR_EXACT, which "
+        "falls back to it) and INTER_CUBIC run in Intel IPP "
+        "(its own weights and sums); cvref computes OpenCV's own kernels, exact with IPP off. "
+        "Measured on 0..255 data: 38% (linear) / 19% (cubic) of values exact, max 7.6e-4, "
+        "i.e. about 3e-6 of the range",
+    ),
+    Entry(
+        "resize",
+        "opencv",
+        _no_ipp,
+        "cv2.resize",
+        _cases((4,), ("float32",)),
+        variant="cv2-lanczos-f32",
+        ipp=False,
+        tier=Close(rtol=0, atol=1e-6),
+        reason="float32 INTER_LANCZOS4: the output columns (rows) whose 8 taps start left of "
+        "(above) the image use weights a few float32 ulps off those of the table formula, in a "
+        "way not pinned down; everything else is bit-exact. Measured on 0..255 data: 91.8% of "
+        "values exact, max 1.2e-4 (about 5e-7 of the range)",
+    ),
+    Entry(
+        "resize",
+        "opencv",
+        _no_ipp,
+        "cv2.resize",
+        _cases((2, 4), ("uint16",)),
+        variant="cv2-u16-cubic",
+        ipp=False,
+        tier=Lsb(1, 0.003),
+        reason="uint16 INTER_CUBIC / INTER_LANCZOS4 (IPP off): OpenCV's 16-bit vertical pass "
+        "rounds in an order not reproduced; cvref uses the float32 path. Measured: 0.0015% "
+        "(cubic) and 0.15% (Lanczos) of values differ, by one",
+    ),
+)

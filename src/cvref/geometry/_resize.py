@@ -1,0 +1,198 @@
+"""resize: separable resampling with the pixel-area (half-pixel) convention."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from cvref._core.errors import ShapeError
+from cvref._core.validate import check_array, check_choice, check_image, check_real
+from cvref.geometry import _sampling as sm
+
+__all__ = ["RESIZE_METHODS", "resize"]
+
+RESIZE_METHODS = ("nearest", "nearest-exact", "bilinear", "area", "bicubic", "lanczos4")
+
+
+def _axis(
+    n_src: int, n_dst: int, scale: float, method: str, a: float
+) -> tuple[NDArray[np.intp], NDArray[np.float64] | None]:
+    """Source taps (n_dst, K) and their weights (n_dst, K) along one axis.
+
+    `scale` is source pixels per destination pixel; taps are clamped into the
+    source (replicate border).
+    """
+    d = np.arange(n_dst, dtype=np.float64)
+    if method in ("nearest", "nearest-exact"):
+        pos = d * scale if method == "nearest" else (d + 0.5) * scale
+        return np.minimum(np.floor(pos), n_src - 1).astype(np.intp)[:, None], None
+    if method == "area":
+        lo, hi = d * scale, (d + 1) * scale
+        first = np.floor(lo)
+        k = math.ceil(scale) + 1
+        j = first[:, None] + np.arange(k)
+        overlap = np.minimum(j + 1, hi[:, None]) - np.maximum(j, lo[:, None])
+        overlap = np.where((j < n_src) & (overlap > 0), overlap, 0.0)
+        w = overlap / overlap.sum(axis=1, keepdims=True)
+        return np.minimum(j, n_src - 1).astype(np.intp), w
+    f = (d + 0.5) * scale - 0.5
+    f0 = np.floor(f)
+    t = f - f0
+    if method == "bilinear":
+        w, first = np.stack([1 - t, t], axis=1), 0
+    elif method == "bicubic":
+        w, first = sm.cubic_weights(t, a), -1
+    else:
+        w, first = sm.lanczos4_weights(t), -3
+    j = f0[:, None] + first + np.arange(w.shape[1])
+    return np.clip(j, 0, n_src - 1).astype(np.intp), w
+
+
+def _size_and_scale(
+    shape: tuple[int, int], output_shape: object, scale: object
+) -> tuple[tuple[int, int], tuple[float, float]]:
+    rows, cols = shape
+    if (output_shape is None) == (scale is None):
+        raise ValueError("give exactly one of output_shape and scale")
+    if output_shape is not None:
+        shp = check_array(output_shape, "output_shape", ndim=1)
+        if shp.shape != (2,) or shp.dtype.kind not in "iu" or np.any(shp < 1):
+            raise ShapeError(
+                f"output_shape must be (rows, cols) of positive integers, got {output_shape!r}"
+            )
+        r, c = int(shp[0]), int(shp[1])
+        return (r, c), (rows / r, cols / c)
+    arr = check_array(scale, "scale", ndim=(0, 1))
+    if arr.ndim == 1 and arr.shape != (2,):
+        raise ShapeError(f"scale must be a number or (fy, fx), got shape {arr.shape}")
+    fy, fx = (check_real(v, "scale", positive=True) for v in np.broadcast_to(arr, (2,)))
+    r, c = max(1, round(rows * fy)), max(1, round(cols * fx))
+    return (r, c), (1 / fy, 1 / fx)
+
+
+def resize(
+    image: ArrayLike,
+    output_shape: tuple[int, int] | None = None,
+    *,
+    scale: float | tuple[float, float] | None = None,
+    interpolation: str = "bilinear",
+    cubic_a: float = -0.75,
+) -> NDArray:
+    """Resample an image to a new size (pixel-area convention, edges replicated).
+
+    Parameters
+    ----------
+    image : (H, W) or (H, W, C) ndarray of uint8, uint16, float32 or float64
+        Source image; any number of channels.
+    output_shape : (rows, cols), optional
+        Size of the result. Give this or `scale`.
+    scale : float or (fy, fx), optional
+        Factors: the result has ``round(H fy)`` x ``round(W fx)`` pixels (half to
+        even, at least 1) and is sampled with exactly 1 / fy, 1 / fx source pixels
+        per destination pixel. See Notes for the difference from `output_shape`.
+    interpolation : {"bilinear", "nearest", "nearest-exact", "area", "bicubic", "lanczos4"}
+        See Notes.
+    cubic_a : float
+        Parameter a of the bicubic kernel (-0.75 OpenCV, -0.5 Catmull-Rom).
+
+    Returns
+    -------
+    (rows, cols) or (rows, cols, C) ndarray, dtype of `image`
+        Integers rounded half to even and saturated.
+
+    Raises
+    ------
+    ValueError
+        If both or neither of `output_shape` and `scale` are given, or an option
+        is unknown.
+    ShapeError
+        If `image` is empty or a size is not positive.
+
+    Notes
+    -----
+    Convention: the destination pixel d along an axis covers source coordinates
+    [d s, (d + 1) s] in the pixel-area model (s = source pixels per destination
+    pixel), so its centre is at the source position ``f = (d + 1/2) s - 1/2``
+    (pixel centres at integers). Separable: rows first, then columns, in float64.
+
+    ==============  ===========================================================
+    interpolation   destination value along one axis
+    ==============  ===========================================================
+    nearest         ``src[floor(d s)]`` (OpenCV INTER_NEAREST, no half-pixel
+                    shift)
+    nearest-exact   ``src[floor((d + 1/2) s)]`` (the pixel containing the
+                    centre; Pillow, OpenCV INTER_NEAREST_EXACT)
+    bilinear        ``(1 - t) src[f0] + t src[f0 + 1]``, f0 = floor(f), t = f - f0
+    area            mean of the source over [d s, (d + 1) s], partly covered
+                    pixels weighted by the covered length (any s)
+    bicubic         Keys' cubic kernel on taps f0 - 1 .. f0 + 2
+    lanczos4        Lanczos a = 4 on taps f0 - 3 .. f0 + 4, normalised
+    ==============  ===========================================================
+
+    Taps outside the source are clamped to the edge (replicate). No
+    anti-aliasing filter is applied when shrinking: use "area" to average.
+
+    `output_shape` versus `scale`: with ``output_shape=(r, c)`` the scale is
+    s = H / r exactly, so the first and last destination pixels cover the edges
+    of the source; with ``scale=f`` the size is rounded but s = 1 / f is kept, so
+    the same size can be sampled differently: a width of 10 with ``scale=0.25``
+    gives 2 pixels sampled with s = 4 (centres at source 1.5 and 5.5), while
+    ``output_shape=(.., 2)`` samples with s = 5 (centres at 2 and 7).
+    This is what ``cv2.resize`` does with dsize versus fx, fy.
+
+    Differences: ``cv2.resize`` rounds f to float32 and uses fixed-point weights
+    for uint8 bilinear (within one level of this function), turns an exact 2x
+    bilinear shrink into INTER_AREA and accumulates nearest-exact positions
+    (conformance entries ``resize/opencv-*``). ``skimage.transform.resize``
+    anti-aliases by default; with ``anti_aliasing=False, mode="edge", order=1`` it
+    matches "bilinear" (entry ``resize/skimage-bilinear``).
+
+    References
+    ----------
+    .. [1] R. Keys, "Cubic convolution interpolation for digital image
+       processing", IEEE Trans. ASSP 29(6), 1981.
+
+    Examples
+    --------
+    >>> img = np.array([[0, 10, 20, 30]], np.uint8)
+    >>> resize(img, (1, 2)).tolist()
+    [[5, 25]]
+    >>> resize(img, (1, 2), interpolation="nearest").tolist()
+    [[0, 20]]
+    >>> resize(img, scale=(1, 0.5), interpolation="area").tolist()
+    [[5, 25]]
+    """
+    img = check_image(image)
+    method = check_choice(interpolation, "interpolation", RESIZE_METHODS)
+    a = check_real(cubic_a, "cubic_a")
+    (rows, cols), (sy, sx) = _size_and_scale(img.shape[:2], output_shape, scale)
+    iy, wy = _axis(img.shape[0], rows, sy, method, a)
+    ix, wx = _axis(img.shape[1], cols, sx, method, a)
+    out = np.empty((rows, cols, *img.shape[2:]), img.dtype)
+    chans = int(np.prod(img.shape[2:], dtype=np.int64))
+    step = max(1, sm.BAND_PIXELS // max(1, max(cols, img.shape[1]) * chans))
+    integer = img.dtype.kind in "ui"
+    tail = (None,) * (img.ndim - 2)
+    for r0 in range(0, rows, step):
+        r1 = min(rows, r0 + step)
+        if wy is None or wx is None:  # nearest
+            out[r0:r1] = img[iy[r0:r1, 0]][:, ix[:, 0]]
+            continue
+        ky, wyb = iy[r0:r1], wy[r0:r1]
+        band = None
+        for k in range(ky.shape[1]):
+            term = np.multiply(img[ky[:, k]], wyb[(slice(None), k, None, *tail)], dtype=np.float64)
+            band = term if band is None else np.add(band, term, out=band)
+        acc = None
+        for k in range(ix.shape[1]):
+            term = band[:, ix[:, k]]
+            term *= wx[(None, slice(None), k, *tail)]
+            acc = term if acc is None else np.add(acc, term, out=acc)
+        if integer:
+            info = np.iinfo(img.dtype)
+            np.rint(acc, out=acc)
+            np.clip(acc, info.min, info.max, out=acc)
+        out[r0:r1] = acc
+    return out

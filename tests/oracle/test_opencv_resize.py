@@ -1,0 +1,81 @@
+"""What the registry cannot express about `cvref.compat.opencv.resize`: errors, the
+copy rule, the fx/fy sampling step, and the `dst` argument, each compared with cv2."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cvref.compat import opencv as ours
+
+cv2 = pytest.importorskip("cv2")
+
+
+@pytest.fixture(autouse=True)
+def _no_ipp():
+    before = cv2.ipp.useIPP()
+    cv2.ipp.setUseIPP(False)
+    yield
+    cv2.ipp.setUseIPP(before)
+
+
+def _img(shape=(7, 100), dtype=np.uint8, seed=0):
+    rng = np.random.default_rng(seed)
+    if np.dtype(dtype).kind == "f":
+        return rng.uniform(0, 1, shape).astype(dtype)
+    return rng.integers(0, 256, shape).astype(dtype)
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"dsize": None},  # neither dsize nor factors
+        {"dsize": None, "fx": 0.001, "fy": 1.0},  # empty output
+        {"dsize": (0, 5)},
+        {"dsize": (10, 10), "interpolation": 9},
+    ],
+)
+def test_invalid_arguments_raise_where_cv2_does(kwargs):
+    img = _img()
+    with pytest.raises(cv2.error):
+        cv2.resize(img, **kwargs)
+    with pytest.raises((ValueError, TypeError)):
+        ours.resize(img, **kwargs)
+
+
+def test_unsupported_dtype_names_the_parameter():
+    with pytest.raises(TypeError, match="src"):
+        ours.resize(np.zeros((4, 4), np.int32), (2, 2))
+
+
+def test_same_size_is_a_copy_even_with_a_factor():
+    img = _img()
+    out = ours.resize(img, None, fx=1.004, fy=1.0, interpolation=3)
+    assert np.array_equal(out, cv2.resize(img, None, fx=1.004, fy=1.0, interpolation=3))
+    assert np.array_equal(out, img)
+    assert out is not img
+
+
+@pytest.mark.parametrize("interpolation", [0, 1, 2, 3, 4, 5, 6])
+def test_fx_form_samples_with_one_over_fx(interpolation):
+    img = _img((100, 100))
+    by_factor = ours.resize(img, None, fx=0.333, fy=0.333, interpolation=interpolation)
+    by_size = ours.resize(img, (33, 33), interpolation=interpolation)
+    ref = cv2.resize(img, None, fx=0.333, fy=0.333, interpolation=interpolation)
+    assert np.array_equal(by_factor, ref)
+    assert np.array_equal(by_size, cv2.resize(img, (33, 33), interpolation=interpolation))
+
+
+def test_dst_is_filled_in_place():
+    img = _img((10, 12, 3))
+    dst = np.zeros((5, 6, 3), np.uint8)
+    out = ours.resize(img, (6, 5), dst)
+    assert out is dst
+    assert np.array_equal(dst, cv2.resize(img, (6, 5)))
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.float32])
+def test_full_hd_bilinear_is_exact(dtype):
+    img = _img((270, 480, 3), dtype)
+    for size in [(320, 180), (960, 540), (1001, 37)]:
+        assert np.array_equal(ours.resize(img, size), cv2.resize(img, size))
