@@ -22,8 +22,8 @@ memory order and k0, k1, k2 the weights 0.299f, 0.587f, 0.114f in that order:
   -0.581f, -0.395f).
 
 HSV and HLS, forward and inverse, 8-bit and float32, are in ``_opencv_hsv`` (its
-docstring states the column rules); Lab, Luv and XYZ in ``_opencv_lab`` and
-``_opencv_luv``.
+docstring states the column rules); XYZ and Lab in ``_opencv_lab``, Luv in
+``_opencv_luv`` (forward) and ``_opencv_luv_inverse``.
 
 Measured on OpenCV 5.1 (AVX-512): every 8-bit colour, and random 16-bit and float
 images of widths 1 to 1001 (contiguous and row-ROI views). The codes' values are
@@ -41,9 +41,10 @@ from cvref._core.fma import fma32
 from cvref._core.validate import check_array
 from cvref.color._bayer import _sites
 from cvref.color._common import pixel_bands, weighted_sum
-from cvref.compat import _opencv_lab
+from cvref.compat import _opencv_lab, _opencv_luv
 from cvref.compat._opencv_hsv import FORWARD, INVERSE, cvt_hexcone
 from cvref.compat._opencv_lab import *  # noqa: F403 (the XYZ and Lab codes)
+from cvref.compat._opencv_luv import *  # noqa: F403 (the Luv codes)
 
 __all__ = [
     "COLOR_BGR2BGRA",
@@ -108,6 +109,7 @@ __all__ = [
     "COLOR_YCrCb2RGB",
     "cvtColor",
     *(n for n in _opencv_lab.__all__ if n.startswith("COLOR_")),
+    *(n for n in _opencv_luv.__all__ if n.startswith("COLOR_")),
 ]
 
 COLOR_BGR2BGRA = COLOR_RGB2RGBA = 0
@@ -329,6 +331,8 @@ def cvtColor(
         return _into(dst, cvt_hexcone(img, code, int(dstCn), ipp))
     if code in _opencv_lab.CODES:
         return _into(dst, _opencv_lab.cvt_cie(img, code, dst_cn=int(dstCn)))
+    if code in _opencv_luv.CODES:
+        return _into(dst, _opencv_luv.cvt_luv(img, code, dst_cn=int(dstCn)))
     if code in _BAYER_SENSOR or code in _BAYER_BGRA or code in _BAYER_GRAY:
         _channels(img, 1, code)
         if img.dtype.kind == "f":

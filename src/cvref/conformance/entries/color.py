@@ -56,10 +56,13 @@ _CIE_EXACT: dict[int, tuple[tuple[int, ...], tuple[str, ...]]] = {
     **{c: ((3, 4), ("uint8", "float32")) for c in (44, 45)},
     **{c: ((3, 4), ("uint8",)) for c in (74, 75)},
     **{c: ((3,), ("uint8", "float32")) for c in (56, 57, 78, 79)},
+    **{c: ((3, 4), ("uint8", "float32")) for c in (50, 51, 76, 77)},  # Luv
+    **{c: ((3,), ("float32",)) for c in (58, 59, 80, 81)},
 }
 # the Lab paths cvref does not reproduce bit for bit (entries opencv-lab-*)
 _CIE_APPROX: dict[str, dict[int, tuple[tuple[int, ...], tuple[str, ...]]]] = {
     "lrgb32": {c: ((3, 4), ("float32",)) for c in (74, 75)},
+    "luv8-inverse": {c: ((3,), ("uint8",)) for c in (58, 59, 80, 81)},
 }
 
 
@@ -71,7 +74,9 @@ def _cie_cases(draw: st.DrawFn, codes: dict[int, tuple[tuple[int, ...], tuple[st
     img = draw(images(dtypes=dtypes, channels=channels, overrange=True, nonfinite=not finite_only))
     if img.dtype == np.float32 and code in (56, 57, 78, 79):  # L*a*b*, out of gamut too
         img = img * np.array([100, 254, 254], np.float32) - np.array([0, 127, 127], np.float32)
-    if code in (34, 35, 56, 57, 78, 79):  # inverses: dstCn=4 adds an opaque alpha
+    if img.dtype == np.float32 and code in (58, 59, 80, 81):  # L*u*v*, out of gamut too
+        img = img * np.array([100, 400, 400], np.float32) - np.array([0, 200, 200], np.float32)
+    if code in (34, 35, 56, 57, 78, 79, 58, 59, 80, 81):  # dstCn=4 adds an opaque alpha
         return Case((img, code), {"dstCn": draw(st.sampled_from([0, 3, 4]))})
     return Case((img, code))
 
@@ -178,6 +183,20 @@ register(
         "a row use cv::cubeRoot, which is not correctly rounded and agrees with the correctly "
         "rounded cube root cvref uses on 73-76% of arguments. Measured: 84-85% of values "
         "exact, max 1.68e-4; widths divisible by 8 are exact",
+    ),
+    Entry(
+        "cvtColor",
+        "opencv",
+        CV + "cvtColor",
+        "cv2.cvtColor",
+        lambda: _cie_cases(_CIE_APPROX["luv8-inverse"]),
+        variant="opencv-luv8-inverse",
+        tier=Lsb(6, 0.03),
+        reason="8-bit Luv -> RGB: OpenCV's fixed-point X and Z are not identified (they "
+        "differ from the exact formula by up to a few units of 2^-14, most where "
+        "v + 13 L v'n is small); the Y table, the clip, the integer matrix and the output "
+        "tables match. Measured on all 2^24 inputs: 95.96% of pixels exact, max 6 (sRGB "
+        "codes); 96.84%, max 5 (linear codes)",
     ),
     Entry(
         "rgb_to_gray",
