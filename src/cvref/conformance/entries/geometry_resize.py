@@ -153,9 +153,11 @@ register(
         _cases((2, 4), ("uint16",)),
         variant="cv2-u16-cubic",
         ipp=False,
-        tier=Lsb(1, 0.003),
+        tier=Lsb(1, 0.01),
         reason="uint16 INTER_CUBIC / INTER_LANCZOS4 (IPP off): OpenCV's 16-bit vertical pass "
-        "rounds in an order not reproduced; cvref uses the float32 path. Measured: 0.0015% "
-        "(cubic) and 0.15% (Lanczos) of values differ, by one",
+        "rounds in an order not reproduced; cvref uses the float32 path. Never more than one "
+        "level; how often depends on the content: on uniform random images 0.0016% (cubic) "
+        "and 0.15-0.17% (Lanczos) of values differ, and over a whole registry run with "
+        "constant, narrow and extreme-valued images up to 0.48%",
     ),
 )
