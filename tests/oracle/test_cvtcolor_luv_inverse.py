@@ -1,7 +1,8 @@
 """cvtColor's L*u*v* -> RGB codes (cvref.compat._opencv_luv_inverse) against OpenCV.
 
-float32: bit for bit (every width, out of gamut, NaN/inf). uint8: OpenCV's fixed-point X
-and Z are not identified; the tests pin the measured agreement on all 2^24 byte triples.
+float32: bit for bit (every width, out of gamut, NaN/inf). uint8: the integer tables and X
+are identified, OpenCV's fixed-point Z is not exactly; the tests pin the measured agreement
+on all 2^24 byte triples (99.31% / 99.51% of pixels, never more than one level off).
 """
 
 from __future__ import annotations
@@ -121,20 +122,21 @@ def test_float_roi_view():
         assert _same(luv.luv_inverse(view, code), cv2.cvtColor(view, code))
 
 
-# 8U: Y table, X/Z clipped to [0, 2), 12-bit integer matrix and output tables confirmed;
-# X and Z are the double formula floored to 2**-14, while OpenCV's own fixed-point values
-# differ by up to ~2-3 units of 2**-14 (largest where v + 13 L v'n is small). Measured on
-# all 2^24 byte triples (OpenCV 5.1.0):
-#   Luv2RGB/BGR   95.963% of pixels exact, channels R 98.143 G 99.286 B 98.424%, max 6
-#   Luv2LRGB/LBGR 96.838% of pixels exact, channels R 98.495 G 99.615 B 98.689%, max 5
-# and at most 1 level off for all but 1,184 (sRGB) / 2,239 (linear) triples.
+# 8U: integer tables. Y (2**-14, by L8), up = RHE(144 (u + 13 L u'n)) (by L8, u8) and
+# vp = RHE(2**24 clip(0.25 / (v + 13 L v'n), +-0.25)) (by L8, v8); X = (Y ((up vp) >> 14)) >> 14
+# is OpenCV's (it fits the feasible X of 99.993% of the constrained pixels of a 2^18
+# sample); Z = (Y (((748800 L8 // 255 - up) vp) // (3 * 2**14) - 5 * 2**14)) >> 14 is close
+# but not OpenCV's (OpenCV's Z is often one unit of 2**-14 lower). Measured on all 2^24
+# byte triples (OpenCV 5.1.0):
+#   Luv2RGB/BGR   99.3134% of pixels exact, channels R 99.8817 G 99.9763 B 99.4520%, max 1
+#   Luv2LRGB/LBGR 99.5056% of pixels exact, channels R 99.8956 G 99.9847 B 99.6236%, max 1
 @pytest.mark.parametrize(
     ("code", "min_pixels", "min_channels", "max_diff", "max_far"),
     [
-        (luv.COLOR_Luv2RGB, 0.95962, (0.98142, 0.99286, 0.98424), 6, 1184),
-        (luv.COLOR_Luv2BGR, 0.95962, (0.98424, 0.99286, 0.98142), 6, 1184),
-        (luv.COLOR_Luv2LRGB, 0.96838, (0.98495, 0.99614, 0.98688), 5, 2239),
-        (luv.COLOR_Luv2LBGR, 0.96838, (0.98688, 0.99614, 0.98495), 5, 2239),
+        (luv.COLOR_Luv2RGB, 0.99313, (0.99881, 0.99976, 0.99451), 1, 0),
+        (luv.COLOR_Luv2BGR, 0.99313, (0.99451, 0.99976, 0.99881), 1, 0),
+        (luv.COLOR_Luv2LRGB, 0.99505, (0.99895, 0.99984, 0.99623), 1, 0),
+        (luv.COLOR_Luv2LBGR, 0.99505, (0.99623, 0.99984, 0.99895), 1, 0),
     ],
 )
 def test_uint8_every_triple(every_triple, code, min_pixels, min_channels, max_diff, max_far):

@@ -22,19 +22,17 @@ from double. Rows are split into blocks of 8 pixels (columns ``j < 8 (W // 8)``)
   evaluate OpenCV's 1024-interval natural cubic spline of the encoding (the one the Lab
   inverse uses, `cvref.compat._opencv_lab._srgb_spline`).
 
-**8U: not exact** (OpenCV's own fixed-point code, identified only in part). Model: bytes
-scaled to L = 100 L8/255, u = 354 u8/255 - 134, v = 262 v8/255 - 140; in 2**14 units
-``Yi = RHE(2**14 Y)`` (Y linear, ``L 27/24389``, at L <= 8), ``Xi``, ``Zi`` the double formula
-floored and clipped to [0, 32767] (so X, Z in [0, 2)); ``i = clip(DESC(C (Xi, Yi, Zi), 14), 0,
-4095)`` with ``C = RHE(4096 M^-1)`` and ``DESC(x, n) = (x + 2**(n-1)) >> n``; output table
-``RHE(255 enc(i / 4096))`` (sRGB) or ``(255 i) >> 12`` (linear, so white gives 254). The Y
-table (exact where X and Z clip to 0, L8 <= 128), the clipping of X and Z, the matrix and
-the output tables fit every probe (all pixels of a 2^16 slice admit integer Xi, Zi); X and Z
-are not identified: OpenCV's values differ from the exact formula by up to about -1.6..+0.2 (X) and
--3.2..+0.7 (Z) units of 2**-14, most where ``v + 13 L v'n`` is small, which points at a
-fixed-point vp. On all 2^24 byte triples: 95.96% of pixels exact for Luv2RGB/BGR, 96.84%
-for Luv2LRGB/LBGR, all but 1,184 / 2,239 within one level, max 6 / 5. No row-width
-dependence.
+**8U: not exact** (OpenCV's own fixed-point code; everything but Z identified). Bytes give
+L = 100 L8/255, u = 354 u8/255 - 134, v = 262 v8/255 - 140; integer tables built in double:
+``Yi = RHE(2**14 Y)`` by L8 (Y linear, ``L 27/24389``, at L <= 8), ``up = RHE(144 (u + 13 L
+u'n))`` by (L8, u8) (48 times the ``up`` above) and ``vp = RHE(2**24 vp)`` by (L8, v8). Then
+``X = (Yi ((up vp) >> 14)) >> 14`` (2**-14 units; flooring shifts); the model's
+``Z = (Yi (((748800 L8 // 255 - up) vp) // (3 2**14) - 5 2**14)) >> 14`` is close to but not
+OpenCV's (OpenCV's Z is often one unit lower); X and Z clip to [0, 32767], ``i = clip(DESC(C
+(X, Yi, Z), 14), 0, 4095)`` with ``C = RHE(4096 M^-1)``, ``DESC(x, n) = (x + 2**(n-1)) >> n``;
+output table ``RHE(255 enc(i / 4096))`` (sRGB) or ``(255 i) >> 12`` (linear, so white gives
+254). On all 2^24 byte triples: 99.313% of pixels exact for Luv2RGB/BGR, 99.506% for
+Luv2LRGB/LBGR, never more than one level off; the rest is Z. No row-width dependence.
 
 16U and float64 raise TypeError, as OpenCV does; ``dst_cn=4`` appends an opaque alpha.
 """
@@ -127,30 +125,39 @@ def _luv_to_rgb32(img: NDArray[np.float32], srgb: bool) -> NDArray[np.float32]:
 
 
 @functools.cache
-def _luv8_tables() -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.uint8], ...]:
-    """(Y by L8 in 2**14 units, 12-bit matrix C, sRGB and linear output tables by 12-bit i)."""
+def _luv8_tables() -> tuple[NDArray, ...]:
+    """8-bit tables: Y (2**-14), up (1/48), vp (2**-24), matrix, sRGB and linear outputs.
+
+    Y is indexed by L8, ``up`` by ``(L8, u8)``, ``vp`` by ``(L8, v8)``; C = RHE(4096 M^-1);
+    the output tables are indexed by the 12-bit linear value.
+    """
     lightness = np.arange(256) * (100 / 255)
     y = np.where(lightness <= 8, lightness / _KAPPA, ((lightness + 16) / 116) ** 3)
+    u = np.arange(256) * (354 / 255) - 134
+    v = np.arange(256) * (262 / 255) - 140
+    up = np.rint(144 * (u[None, :] + (13 * _UN) * lightness[:, None]))
+    with np.errstate(divide="ignore"):
+        vp = np.clip(0.25 / (v[None, :] + (13 * _VN) * lightness[:, None]), -0.25, 0.25)
     index = np.arange(4096)
     srgb = np.rint(255 * _srgb_encode(index / 4096)).astype(np.uint8)
     linear = ((index * 255) >> 12).astype(np.uint8)
     coeffs = np.rint(4096 * _M_INV).astype(np.int64)
-    return np.rint(y * 16384).astype(np.int64), coeffs, srgb, linear
+    y_tab = np.rint(y * 16384).astype(np.int64)
+    vp_tab = np.rint(vp * 2**24).astype(np.int64)
+    return y_tab, up.astype(np.int64), vp_tab, coeffs, srgb, linear
 
 
 def _luv_to_rgb8(img: NDArray[np.uint8], srgb: bool) -> NDArray[np.uint8]:
-    """8-bit L*u*v* -> RGB (R, G, B order), the approximate fixed-point model."""
-    y_tab, c, srgb_tab, linear_tab = _luv8_tables()
-    lightness = img[..., 0] * (100 / 255)
-    u = img[..., 1] * (354 / 255) - 134
-    v = img[..., 2] * (262 / 255) - 140
-    y = np.where(lightness <= 8, lightness / _KAPPA, ((lightness + 16) / 116) ** 3)
-    up = 3 * (u + 13 * _UN * lightness)
-    vp = np.clip(0.25 / (v + 13 * _VN * lightness), -0.25, 0.25)  # no byte gives v + ... = 0
-    x = 3 * y * up * vp
-    z = y * ((156 * lightness - up) * vp - 5)
-    xi, zi = (np.clip(np.floor(16384 * w), 0, _XZ_MAX).astype(np.int64) for w in (x, z))
-    yi = y_tab[img[..., 0]]
+    """8-bit L*u*v* -> RGB (R, G, B order): integer X exact, Z approximate (module docstring)."""
+    y_tab, up_tab, vp_tab, c, srgb_tab, linear_tab = _luv8_tables()
+    l8, u8, v8 = (img[..., k].astype(np.intp) for k in range(3))
+    yi, up, vp = y_tab[l8], up_tab[l8, u8], vp_tab[l8, v8]
+    xi = (yi * ((up * vp) >> 14)) >> 14
+    # Z: (156 L - up) vp in the same units (156 L = 748800 L8 / 255 in units of 1/48),
+    # the 1/3 of the 48 = 3 * 16 by a flooring division; only approximately OpenCV's.
+    zq = ((l8 * 748800 // 255 - up) * vp) // (3 << 14) - (5 << 14)
+    zi = (yi * zq) >> 14
+    xi, zi = np.clip(xi, 0, _XZ_MAX), np.clip(zi, 0, _XZ_MAX)
     planes = [np.clip(_descale(xi * r[0] + yi * r[1] + zi * r[2], 14), 0, 4095) for r in c]
     return (srgb_tab if srgb else linear_tab)[np.stack(planes, -1)]
 
@@ -185,8 +192,8 @@ def luv_inverse(img: NDArray, code: int, dst_cn: int = 0) -> NDArray:
 
     Notes
     -----
-    float32 is bit-exact with OpenCV 5.1; uint8 is a model that agrees for 96-97% of the
-    byte triples, within one level for all but about 0.01% (module docstring). Float rows
+    float32 is bit-exact with OpenCV 5.1; uint8 is a model that agrees for 99.3-99.5% of
+    the byte triples and is never more than one level off (module docstring). Float rows
     are split into 8-pixel blocks and a ``W % 8`` tail as OpenCV does, so the result of a
     float pixel depends on its column.
 
