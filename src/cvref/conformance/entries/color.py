@@ -191,12 +191,12 @@ register(
         "cv2.cvtColor",
         lambda: _cie_cases(_CIE_APPROX["luv8-inverse"]),
         variant="opencv-luv8-inverse",
-        tier=Lsb(1, 0.01),
+        tier=Lsb(1, 0.005),
         reason="8-bit Luv -> RGB: OpenCV's integer Y table, its up (1/48) and vp (2^-24) "
         "tables, its X, the clip, the integer matrix and the output tables are reproduced; "
         "its fixed-point Z is not (often one unit of 2^-14 lower than cvref's model). "
         "Measured on all 2^24 inputs: 99.31% of pixels exact (sRGB codes), 99.51% (linear), "
-        "never more than one level off",
+        "0.23% of values, never more than one level off",
     ),
     Entry(
         "rgb_to_gray",
