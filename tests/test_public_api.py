@@ -8,7 +8,9 @@ import pytest
 
 MODULES = [
     "cvref",
+    "cvref.camera",
     "cvref.color",
+    "cvref.estimation",
     "cvref.geometry",
     "cvref.intensity",
     "cvref.quality",

@@ -11,6 +11,10 @@ color
     Colour models: gray, HSV/HLS, Y'CbCr, CMY(K), sRGB, XYZ, Lab, Luv, Delta E, Bayer.
 geometry
     Transform matrices, warp_affine, warp_perspective, remap, resize, rotate, flip.
+estimation
+    Affine, similarity, rigid and homography estimation; RANSAC and LMedS.
+camera
+    Pinhole camera: intrinsics, projection models, Rodrigues, lens distortion.
 quality
     MSE, RMSE, PSNR.
 compat
@@ -21,14 +25,16 @@ conformance
 ``import cvref`` needs NumPy only; no oracle is imported.
 """
 
-from cvref import color, geometry, intensity, quality
+from cvref import camera, color, estimation, geometry, intensity, quality
 from cvref._core.errors import DegenerateInputError, ShapeError
 
 __all__ = [
     "DegenerateInputError",
     "ShapeError",
     "__version__",
+    "camera",
     "color",
+    "estimation",
     "geometry",
     "intensity",
     "quality",

@@ -42,8 +42,12 @@ from cvref._core.dtypes import SUPPORTED_DTYPES
 from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32, fma64
 from cvref._core.validate import check_array, check_image, check_real
+from cvref.compat._opencv_camera import *  # noqa: F403 (Rodrigues, projectPoints, undistort)
+from cvref.compat._opencv_camera import __all__ as _camera_all
 from cvref.compat._opencv_color import *  # noqa: F403 (cvtColor and the COLOR_* codes)
 from cvref.compat._opencv_color import __all__ as _color_all
+from cvref.compat._opencv_estimation import *  # noqa: F403 (estimateAffine2D, findHomography)
+from cvref.compat._opencv_estimation import __all__ as _estimation_all
 from cvref.compat._opencv_geometry import *  # noqa: F403 (warps, maps, INTER_*/BORDER_* codes)
 from cvref.compat._opencv_geometry import __all__ as _geometry_all
 from cvref.compat._opencv_resize import *  # noqa: F403 (resize)
@@ -74,7 +78,9 @@ __all__ = [
     "multiply",
     "normalize",
     "subtract",
+    *_camera_all,
     *_color_all,
+    *_estimation_all,
     *_geometry_all,
     *_resize_all,
 ]

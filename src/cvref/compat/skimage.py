@@ -67,6 +67,11 @@ from cvref.compat._skimage_geometry import *  # noqa: F403 (skimage.transform)
 from cvref.compat._skimage_geometry import __all__ as _geometry_all
 from cvref.intensity import apply_lut, negative
 
+# isort: split
+# after _skimage_geometry: its transform classes, with scikit-image's estimation added
+from cvref.compat._skimage_estimation import *  # noqa: F403 (estimation, ransac)
+from cvref.compat._skimage_estimation import __all__ as _estimation_all
+
 __all__ = [
     "adjust_gamma",
     "adjust_log",
@@ -102,6 +107,7 @@ __all__ = [
     "ycbcr2rgb",
     "yuv2rgb",
     *_geometry_all,
+    *(n for n in _estimation_all if n not in _geometry_all),
 ]
 
 _DTYPES = (*SUPPORTED_DTYPES, np.dtype(bool))

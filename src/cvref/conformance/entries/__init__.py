@@ -2,8 +2,10 @@
 
 from cvref.conformance.entries import (
     atlas,
+    camera,
     color,
     colour_compat,
+    estimation,
     geometry_core,
     geometry_opencv,
     geometry_resize,
@@ -16,8 +18,10 @@ from cvref.conformance.entries import (
 
 __all__ = [
     "atlas",
+    "camera",
     "color",
     "colour_compat",
+    "estimation",
     "geometry_core",
     "geometry_opencv",
     "geometry_resize",
