@@ -2,7 +2,7 @@
 
 float32: bit for bit (every width, out of gamut, NaN/inf). uint8: the integer tables and X
 are identified, OpenCV's fixed-point Z is not exactly; the tests pin the measured agreement
-on all 2^24 byte triples (99.31% / 99.51% of pixels, never more than one level off).
+on all 2^24 byte triples (99.41% / 99.59% of pixels, never more than one level off).
 """
 
 from __future__ import annotations
@@ -125,18 +125,18 @@ def test_float_roi_view():
 # 8U: integer tables. Y (2**-14, by L8), up = RHE(144 (u + 13 L u'n)) (by L8, u8) and
 # vp = RHE(2**24 clip(0.25 / (v + 13 L v'n), +-0.25)) (by L8, v8); X = (Y ((up vp) >> 14)) >> 14
 # is OpenCV's (it fits the feasible X of 99.993% of the constrained pixels of a 2^18
-# sample); Z = (Y (((748800 L8 // 255 - up) vp) // (3 * 2**14) - 5 * 2**14)) >> 14 is close
-# but not OpenCV's (OpenCV's Z is often one unit of 2**-14 lower). Measured on all 2^24
-# byte triples (OpenCV 5.1.0):
-#   Luv2RGB/BGR   99.3134% of pixels exact, channels R 99.8817 G 99.9763 B 99.4520%, max 1
-#   Luv2LRGB/LBGR 99.5056% of pixels exact, channels R 99.8956 G 99.9847 B 99.6236%, max 1
+# sample); Z = (Y (((748795 L8 // 255 - up) vp) // (3 * 2**14) - 5 * 2**14)) >> 14, clipped
+# to [0, 32768], is close but not OpenCV's (748795 is fitted; OpenCV's constant term is not
+# identified). Measured on all 2^24 byte triples (OpenCV 5.1.0):
+#   Luv2RGB/BGR   99.4051% of pixels exact, channels R 99.9075 G 99.9817 B 99.5130%, max 1
+#   Luv2LRGB/LBGR 99.5946% of pixels exact, channels R 99.9191 G 99.9884 B 99.6858%, max 1
 @pytest.mark.parametrize(
     ("code", "min_pixels", "min_channels", "max_diff", "max_far"),
     [
-        (luv.COLOR_Luv2RGB, 0.99313, (0.99881, 0.99976, 0.99451), 1, 0),
-        (luv.COLOR_Luv2BGR, 0.99313, (0.99451, 0.99976, 0.99881), 1, 0),
-        (luv.COLOR_Luv2LRGB, 0.99505, (0.99895, 0.99984, 0.99623), 1, 0),
-        (luv.COLOR_Luv2LBGR, 0.99505, (0.99623, 0.99984, 0.99895), 1, 0),
+        (luv.COLOR_Luv2RGB, 0.99405, (0.99907, 0.99981, 0.99512), 1, 0),
+        (luv.COLOR_Luv2BGR, 0.99405, (0.99512, 0.99981, 0.99907), 1, 0),
+        (luv.COLOR_Luv2LRGB, 0.99594, (0.99919, 0.99988, 0.99685), 1, 0),
+        (luv.COLOR_Luv2LBGR, 0.99594, (0.99685, 0.99988, 0.99919), 1, 0),
     ],
 )
 def test_uint8_every_triple(every_triple, code, min_pixels, min_channels, max_diff, max_far):

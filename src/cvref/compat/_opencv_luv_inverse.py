@@ -27,12 +27,18 @@ L = 100 L8/255, u = 354 u8/255 - 134, v = 262 v8/255 - 140; integer tables built
 ``Yi = RHE(2**14 Y)`` by L8 (Y linear, ``L 27/24389``, at L <= 8), ``up = RHE(144 (u + 13 L
 u'n))`` by (L8, u8) (48 times the ``up`` above) and ``vp = RHE(2**24 vp)`` by (L8, v8). Then
 ``X = (Yi ((up vp) >> 14)) >> 14`` (2**-14 units; flooring shifts); the model's
-``Z = (Yi (((748800 L8 // 255 - up) vp) // (3 2**14) - 5 2**14)) >> 14`` is close to but not
-OpenCV's (OpenCV's Z is often one unit lower); X and Z clip to [0, 32767], ``i = clip(DESC(C
-(X, Yi, Z), 14), 0, 4095)`` with ``C = RHE(4096 M^-1)``, ``DESC(x, n) = (x + 2**(n-1)) >> n``;
-output table ``RHE(255 enc(i / 4096))`` (sRGB) or ``(255 i) >> 12`` (linear, so white gives
-254). On all 2^24 byte triples: 99.313% of pixels exact for Luv2RGB/BGR, 99.506% for
-Luv2LRGB/LBGR, never more than one level off; the rest is Z. No row-width dependence.
+``Z = (Yi (((748795 L8 // 255 - up) vp) // (3 2**14) - 5 2**14)) >> 14`` is close to but not
+OpenCV's. Measured at L8 = 255 (Yi = 2**14, so Z is the quotient itself): the ``156 L vp``
+term uses the rounded vp table and, per v8, OpenCV's Z follows ``floor(A - up vp / (3
+2**14))`` with a real A that sits 0 to 1.2 units below the model's (no rounding of the u term
+fits better), plus a residue of +-1 on 0.3% of the constrained pixels; the constant term is
+not identified. 748795 (the exact ``156 L`` is 748800 L8 / 255 in units of 1/48) is a fitted
+value that absorbs part of that offset. X clips to [0, 32767] and Z to [0, 32768], ``i =
+clip(DESC(C (X, Yi, Z), 14), 0, 4095)`` with ``C = RHE(4096 M^-1)``, ``DESC(x, n) = (x +
+2**(n-1)) >> n``; output table ``RHE(255 enc(i / 4096))`` (sRGB) or ``(255 i) >> 12``
+(linear, so white gives 254). On all 2^24 byte triples: 99.405% of pixels exact for
+Luv2RGB/BGR, 99.595% for Luv2LRGB/LBGR, never more than one level off; the rest is Z. No
+row-width dependence.
 
 16U and float64 raise TypeError, as OpenCV does; ``dst_cn=4`` appends an opaque alpha.
 """
@@ -83,7 +89,10 @@ _WHITE_X, _WHITE_Z = 0.950456, 1.088754
 _DEN = _WHITE_X + 15 + 3 * _WHITE_Z
 _UN, _VN = 4 * _WHITE_X / _DEN, 9 / _DEN
 _KAPPA = 24389 / 27
-_XZ_MAX = 32767  # X and Z saturate at 2 - 2**-14 in the 8-bit path
+_X_MAX = 32767  # the 8-bit path saturates X at 2 - 2**-14 ...
+_Z_MAX = 32768  # ... and Z at 2 (measured at L8 = 255, where Yi = 2**14)
+#: 156 L in units of 1/48 is 748800 L8 / 255; 748795 fits OpenCV better (fitted, see notes)
+_Z_LIGHT = 748795
 
 
 def _up_vp(
@@ -155,9 +164,10 @@ def _luv_to_rgb8(img: NDArray[np.uint8], srgb: bool) -> NDArray[np.uint8]:
     xi = (yi * ((up * vp) >> 14)) >> 14
     # Z: (156 L - up) vp in the same units (156 L = 748800 L8 / 255 in units of 1/48),
     # the 1/3 of the 48 = 3 * 16 by a flooring division; only approximately OpenCV's.
-    zq = ((l8 * 748800 // 255 - up) * vp) // (3 << 14) - (5 << 14)
+    # 748795 rather than 748800 is a fitted constant, not an identified one (module docstring).
+    zq = ((l8 * _Z_LIGHT // 255 - up) * vp) // (3 << 14) - (5 << 14)
     zi = (yi * zq) >> 14
-    xi, zi = np.clip(xi, 0, _XZ_MAX), np.clip(zi, 0, _XZ_MAX)
+    xi, zi = np.clip(xi, 0, _X_MAX), np.clip(zi, 0, _Z_MAX)
     planes = [np.clip(_descale(xi * r[0] + yi * r[1] + zi * r[2], 14), 0, 4095) for r in c]
     return (srgb_tab if srgb else linear_tab)[np.stack(planes, -1)]
 
@@ -192,7 +202,7 @@ def luv_inverse(img: NDArray, code: int, dst_cn: int = 0) -> NDArray:
 
     Notes
     -----
-    float32 is bit-exact with OpenCV 5.1; uint8 is a model that agrees for 99.3-99.5% of
+    float32 is bit-exact with OpenCV 5.1; uint8 is a model that agrees for 99.4-99.6% of
     the byte triples and is never more than one level off (module docstring). Float rows
     are split into 8-pixel blocks and a ``W % 8`` tail as OpenCV does, so the result of a
     float pixel depends on its column.

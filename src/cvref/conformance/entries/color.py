@@ -193,10 +193,11 @@ register(
         variant="opencv-luv8-inverse",
         tier=Lsb(1, 0.005),
         reason="8-bit Luv -> RGB: OpenCV's integer Y table, its up (1/48) and vp (2^-24) "
-        "tables, its X, the clip, the integer matrix and the output tables are reproduced; "
-        "its fixed-point Z is not (often one unit of 2^-14 lower than cvref's model). "
-        "Measured on all 2^24 inputs: 99.31% of pixels exact (sRGB codes), 99.51% (linear), "
-        "0.23% of values, never more than one level off",
+        "tables, its X, the clip (Z saturating at 2^15), the integer matrix and the output "
+        "tables are reproduced; its fixed-point Z is not (a constant term 0 to 1.2 units of "
+        "2^-14 below the formula's, irregular in v; cvref fits one constant). Measured on all "
+        "2^24 inputs: 99.41% of pixels exact (sRGB codes), 99.59% (linear), never more than "
+        "one level off",
     ),
     Entry(
         "rgb_to_gray",
