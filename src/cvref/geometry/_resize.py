@@ -172,27 +172,56 @@ def resize(
     ix, wx = _axis(img.shape[1], cols, sx, method, a)
     out = np.empty((rows, cols, *img.shape[2:]), img.dtype)
     chans = int(np.prod(img.shape[2:], dtype=np.int64))
-    step = max(1, sm.BAND_PIXELS // max(1, max(cols, img.shape[1]) * chans))
-    integer = img.dtype.kind in "ui"
-    tail = (None,) * (img.ndim - 2)
+    width = img.shape[1]
+    step = max(1, sm.BAND_PIXELS // max(1, max(cols, width) * chans))
+    # Images as rows of width * chans values: destination column j reads the
+    # values ix[j] * chans + ch of a row, with the weight wx[j] for every channel ch.
+    row_len = width * chans
+    dst = out.reshape(rows, cols * chans)
+    ch = np.arange(chans)
+    cx = (ix[:, None, :] * chans + ch[None, :, None]).reshape(cols * chans, -1)
+    wxc = [] if wx is None else [np.repeat(wx[:, k], chans) for k in range(wx.shape[1])]
+    flat_rows = img.reshape(img.shape[0], row_len) if img.flags.c_contiguous else None
+
+    def pick(index: NDArray[np.intp], into: NDArray) -> NDArray:
+        """Source rows `index` as (len(index), row_len) values (into `into`)."""
+        if flat_rows is None:  # np.take would copy a non-contiguous image whole
+            np.copyto(into, img[index].reshape(len(index), row_len))
+            return into
+        return np.take(flat_rows, index, axis=0, out=into)
+
+    info = np.iinfo(img.dtype) if img.dtype.kind in "ui" else None
+    convex = method in ("bilinear", "area")  # non-negative weights summing to 1
+    buf = sm.Scratch()
     for r0 in range(0, rows, step):
         r1 = min(rows, r0 + step)
+        n = r1 - r0
         if wy is None or wx is None:  # nearest
-            out[r0:r1] = img[iy[r0:r1, 0]][:, ix[:, 0]]
+            picked = pick(iy[r0:r1, 0], buf.get("rows", n * row_len, img.dtype).reshape(n, -1))
+            np.take(picked, cx[:, 0], axis=1, out=dst[r0:r1])
             continue
         ky, wyb = iy[r0:r1], wy[r0:r1]
-        band = None
+        band = buf.get("band", n * row_len).reshape(n, -1)
+        term = buf.get("term", n * row_len).reshape(n, -1)
+        picked = buf.get("rows", n * row_len, img.dtype).reshape(n, -1)
         for k in range(ky.shape[1]):
-            term = np.multiply(img[ky[:, k]], wyb[(slice(None), k, None, *tail)], dtype=np.float64)
-            band = term if band is None else np.add(band, term, out=band)
-        acc = None
-        for k in range(ix.shape[1]):
-            term = band[:, ix[:, k]]
-            term *= wx[(None, slice(None), k, *tail)]
-            acc = term if acc is None else np.add(acc, term, out=acc)
-        if integer:
-            info = np.iinfo(img.dtype)
+            pick(ky[:, k], picked)
+            np.multiply(picked, wyb[:, k, None], out=band if k == 0 else term)
+            if k:
+                band += term
+        acc = buf.get("acc", n * cols * chans).reshape(n, -1)
+        term = buf.get("hterm", n * cols * chans).reshape(n, -1)
+        for k in range(cx.shape[1]):
+            part = acc if k == 0 else term
+            np.take(band, cx[:, k], axis=1, out=part)
+            part *= wxc[k]
+            if k:
+                acc += term
+        if info is None:
+            dst[r0:r1] = acc
+        elif convex:  # within [min, max] of the source up to a few ulps: rint stays in range
+            np.rint(acc, out=dst[r0:r1], casting="unsafe")
+        else:
             np.rint(acc, out=acc)
-            np.clip(acc, info.min, info.max, out=acc)
-        out[r0:r1] = acc
+            np.clip(acc, info.min, info.max, out=dst[r0:r1], casting="unsafe")
     return out

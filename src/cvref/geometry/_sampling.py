@@ -154,6 +154,21 @@ class Source:
         return [self.plane(index, k) for k in range(c)]
 
 
+class Scratch:
+    """Band-sized work buffers, allocated once per call and reused band after band
+    (writing into fresh memory costs more than the arithmetic)."""
+
+    def __init__(self) -> None:
+        self._bufs: dict[object, NDArray] = {}
+
+    def get(self, key: object, n: int, dtype: type = np.float64) -> NDArray:
+        """A buffer of at least `n` elements for `key`, its first `n` returned."""
+        buf = self._bufs.get(key)
+        if buf is None or buf.size < n or buf.dtype != dtype:
+            buf = self._bufs[key] = np.empty(n, dtype)
+        return buf[:n]
+
+
 def _split(s: NDArray[np.float64]) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
     """floor(s) as integers and the fraction s - floor(s) in [0, 1)."""
     f = np.floor(s)
@@ -161,26 +176,50 @@ def _split(s: NDArray[np.float64]) -> tuple[NDArray[np.intp], NDArray[np.float64
     return i, np.subtract(s, f, out=f)
 
 
-def _inside(sx: NDArray, sy: NDArray, lo: float, hi_x: float, hi_y: float) -> bool:
-    return bool(sx.min() >= lo and sx.max() < hi_x and sy.min() >= lo and sy.max() < hi_y)
+def _flat_index(
+    fy: NDArray[np.float64], fx: NDArray[np.float64], w: int, c: int, buf: Scratch
+) -> NDArray[np.intp]:
+    """``(fy w + fx) c`` of integer-valued float positions as flat indices (exact
+    where the pixel is inside the image; callers clip or overwrite the others)."""
+    t = np.multiply(fy, w, out=buf.get("index64", fy.size))
+    t += fx
+    if c > 1:
+        t *= c
+    index = buf.get("index", fy.size, np.intp)
+    np.copyto(index, t, casting="unsafe")
+    return index
 
 
-def nearest(src: Source, sx: NDArray, sy: NDArray, dst: NDArray | None) -> NDArray:
-    """Round half to even; outside pixels get the border value (or stay). Returns
-    (n,) or (n, C) values of the image dtype."""
+def nearest(
+    src: Source,
+    sx: NDArray,
+    sy: NDArray,
+    target: NDArray,
+    transparent: bool,
+    buf: Scratch,
+) -> None:
+    """Round half to even and write the pixels into `target` ((n,) or (n, C), the
+    image dtype); outside pixels get the border value, or keep target's value
+    when `transparent`."""
+    h, w = src.height, src.width
+    n = sx.size
+    if src.border in ("constant", "transparent"):
+        rx = np.rint(sx, out=buf.get("fx", n))
+        ry = np.rint(sy, out=buf.get("fy", n))
+        if rx.min() >= 0 and rx.max() <= w - 1 and ry.min() >= 0 and ry.max() <= h - 1:
+            np.take(src.pixels, _flat_index(ry, rx, w, 1, buf), axis=0, out=target, mode="clip")
+            return
+        bad = (rx < 0) | (rx > w - 1) | (ry < 0) | (ry > h - 1)
+        np.clip(rx, 0, w - 1, out=rx)
+        np.clip(ry, 0, h - 1, out=ry)
+        keep = target[bad] if transparent else src.fill
+        np.take(src.pixels, _flat_index(ry, rx, w, 1, buf), axis=0, out=target, mode="clip")
+        target[bad] = keep
+        return
     ix = np.rint(sx).astype(np.intp)
     iy = np.rint(sy).astype(np.intp)
-    h, w = src.height, src.width
-    if src.border in ("constant", "transparent"):
-        if _inside(sx, sy, -0.5, w - 0.5, h - 0.5):
-            return np.take(src.pixels, iy * w + ix, axis=0)
-        valid = (ix >= 0) & (ix < w) & (iy >= 0) & (iy < h)
-        out = np.take(src.pixels, np.clip(iy, 0, h - 1) * w + np.clip(ix, 0, w - 1), axis=0)
-        bad = ~valid
-        out[bad] = src.fill if dst is None else dst[bad]
-        return out
     index = map_index(iy, h, src.border) * w + map_index(ix, w, src.border)
-    return np.take(src.pixels, index, axis=0)
+    np.take(src.pixels, index, axis=0, out=target)
 
 
 def _lerp(
@@ -200,42 +239,50 @@ def _lerp(
     return p11
 
 
-def bilinear(src: Source, sx: NDArray, sy: NDArray, dst: list[NDArray] | None) -> list[NDArray]:
+def bilinear(
+    src: Source,
+    sx: NDArray,
+    sy: NDArray,
+    dst: list[NDArray] | None,
+    buf: Scratch | None = None,
+) -> list[NDArray]:
     """``top = p00 + fx (p01 - p00)``, ``bottom = p10 + fx (p11 - p10)``,
     ``v = top + fy (bottom - top)`` in float64, taps bordered individually.
-    Returns one float64 plane per channel."""
-    x0, fx = _split(sx)
-    y0, fy = _split(sy)
+    Returns one float64 plane per channel (buffers of `buf`, valid until its
+    next use)."""
+    buf = Scratch() if buf is None else buf
+    n = sx.size
+    fsx = np.floor(sx, out=buf.get("fsx", n))
+    fsy = np.floor(sy, out=buf.get("fsy", n))
+    fx = np.subtract(sx, fsx, out=buf.get("fx", n))
+    fy = np.subtract(sy, fsy, out=buf.get("fy", n))
     h, w, c = src.height, src.width, src.channels
     if w >= 2 and h >= 2:
         bad = None
-        i = y0 * w
-        i += x0
-        if not _inside(sx, sy, 0.0, w - 1, h - 1):
-            # x0 outside [0, w - 2] <=> its unsigned view exceeds w - 2 (one compare per axis)
-            outside = np.greater(x0.view(np.uintp), w - 2)
-            outside |= np.greater(y0.view(np.uintp), h - 2)
+        if not (fsx.min() >= 0 and fsx.max() <= w - 2 and fsy.min() >= 0 and fsy.max() <= h - 2):
+            outside = (fsx < 0) | (fsx > w - 2) | (fsy < 0) | (fsy > h - 2)
             bad = np.flatnonzero(outside)  # their values are computed again below
-        if c > 1:
-            i *= c
+        i = _flat_index(fsy, fsx, w, c, buf)
         row = w * c
-        planes = [
-            _lerp(
-                src.plane(i, k),
-                src.plane(i, k + c),
-                src.plane(i, k + row),
-                src.plane(i, k + row + c),
-                fx,
-                fy,
-            )
-            for k in range(c)
-        ]
+        flat = src.flat
+        p00, p01, p10 = buf.get("p00", n), buf.get("p01", n), buf.get("p10", n)
+        raw = None if flat.dtype == np.float64 else buf.get("raw", n, flat.dtype)
+        planes = []
+        for k in range(c):
+            p11 = buf.get(("p11", k), n)
+            for p, offset in ((p00, k), (p01, k + c), (p10, k + row), (p11, k + row + c)):
+                # take into the source dtype (an `out` of another dtype is cast both ways)
+                if raw is None:
+                    np.take(flat[offset:], i, out=p, mode="clip")
+                else:
+                    np.copyto(p, np.take(flat[offset:], i, out=raw, mode="clip"))
+            planes.append(_lerp(p00, p01, p10, p11, fx, fy))
         if bad is None or bad.size == 0:
             return planes
     else:
-        planes = [np.empty(sx.size) for _ in range(c)]
-        bad = np.arange(sx.size)
-    bx, by = x0[bad], y0[bad]
+        planes = [buf.get(("p11", k), n) for k in range(c)]
+        bad = np.arange(n)
+    bx, by = fsx[bad].astype(np.intp), fsy[bad].astype(np.intp)
     if src.border in ("constant", "transparent"):
         # Pixels whose four taps are all outside equal the border (destination) value.
         away = (bx < -1) | (bx >= w) | (by < -1) | (by >= h)
@@ -303,19 +350,20 @@ def kernel(interpolation: str, cubic_a: float) -> Callable[..., object]:
 
 def pull(
     src: Source,
-    coords: Callable[[int, int], tuple[NDArray[np.float64], NDArray[np.float64]]],
+    coords: Callable[[int, int, NDArray[np.float64], NDArray[np.float64]], None],
     out: NDArray,
     sampler: Callable[..., object],
     *,
     checked: bool,
 ) -> NDArray:
-    """Fill `out` band by band: ``out[r] = sampler(src, *coords(r0, r1))``.
+    """Fill `out` band by band: ``out[r] = sampler(src, sx, sy)``.
 
-    `coords(r0, r1)` returns the source positions of destination rows r0..r1-1 as
-    (r1 - r0, W_out) arrays. With `checked`, non-finite positions (a point mapped
-    to infinity, NaN in a map) are allowed: such pixels get the border value (or
-    keep the destination's value when transparent) whatever the border mode, and
-    positions are clamped to +-2**40 before conversion to integers.
+    `coords(r0, r1, sx, sy)` writes the source positions of destination rows
+    r0..r1-1 into the (r1 - r0, W_out) float64 arrays `sx` and `sy`. With
+    `checked`, non-finite positions (a point mapped to infinity, NaN in a map)
+    are allowed: such pixels get the border value (or keep the destination's
+    value when transparent) whatever the border mode, and positions are clamped
+    to +-2**40 before conversion to integers.
     """
     rows, cols = out.shape[:2]
     c = src.channels
@@ -324,11 +372,12 @@ def pull(
     info = np.iinfo(out.dtype) if out.dtype.kind in "ui" else None
     bounded = sampler is bilinear  # convex weights: no saturation needed
     flat_out = out.reshape(rows * cols, c)
+    buf = Scratch()
     for r0 in range(0, rows, step):
         r1 = min(rows, r0 + step)
-        sx, sy = coords(r0, r1)
-        sx = np.ascontiguousarray(sx, np.float64).reshape(-1)
-        sy = np.ascontiguousarray(sy, np.float64).reshape(-1)
+        n = (r1 - r0) * cols
+        sx, sy = buf.get("sx", n), buf.get("sy", n)
+        coords(r0, r1, sx.reshape(r1 - r0, cols), sy.reshape(r1 - r0, cols))
         bad = None
         if checked and not (  # NaN fails these comparisons too
             sx.min() > -LIMIT and sx.max() < LIMIT and sy.min() > -LIMIT and sy.max() < LIMIT
@@ -336,26 +385,30 @@ def pull(
             finite = np.isfinite(sx) & np.isfinite(sy)
             if not finite.all():
                 bad = ~finite
-                sx = np.where(bad, -LIMIT, sx)
-                sy = np.where(bad, -LIMIT, sy)
-            sx = np.clip(sx, -LIMIT, LIMIT)
-            sy = np.clip(sy, -LIMIT, LIMIT)
+                sx[bad] = -LIMIT
+                sy[bad] = -LIMIT
+            np.clip(sx, -LIMIT, LIMIT, out=sx)
+            np.clip(sy, -LIMIT, LIMIT, out=sy)
         target = flat_out[r0 * cols : r1 * cols]
         if sampler is nearest:
-            dst = (target if c > 1 else target[:, 0]).copy() if transparent else None
-            values = sampler(src, sx, sy, dst)
-            if bad is not None:
-                values[bad] = dst[bad] if dst is not None else src.fill
-            target[...] = values.reshape(-1, c)
+            nearest(src, sx, sy, target if c > 1 else target[:, 0], transparent, buf)
+            if bad is not None and not transparent:
+                target[bad] = src.fill
             continue
         planes = [target[:, k].astype(np.float64) for k in range(c)] if transparent else None
-        values = sampler(src, sx, sy, planes)
+        if sampler is bilinear:
+            values = bilinear(src, sx, sy, planes, buf)
+        else:
+            values = sampler(src, sx, sy, planes)
         for k, v in enumerate(values):
             if bad is not None:
                 v[bad] = planes[k][bad] if planes is not None else src.fill64[k]
-            if info is not None:
+            if info is None:
+                target[:, k] = v
+            elif bounded:
+                np.rint(v, out=target[:, k], casting="unsafe")
+            else:
                 np.rint(v, out=v)
-                if not bounded:
-                    np.clip(v, info.min, info.max, out=v)
-            target[:, k] = v
+                np.clip(v, info.min, info.max, out=v)
+                target[:, k] = v
     return out

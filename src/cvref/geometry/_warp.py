@@ -193,11 +193,13 @@ def warp_affine(
     dst = _output(img, output_shape, out, bord)
     rows, cols = dst.shape[:2]
     xs = np.arange(cols, dtype=np.float64)
+    ys = np.arange(rows, dtype=np.float64)[:, None]
     ax, ay = inv[0, 0] * xs, inv[1, 0] * xs
+    bx, by = inv[0, 1] * ys + inv[0, 2], inv[1, 1] * ys + inv[1, 2]
 
-    def coords(r0: int, r1: int) -> tuple[NDArray, NDArray]:
-        ys = np.arange(r0, r1, dtype=np.float64)[:, None]
-        return ax + (inv[0, 1] * ys + inv[0, 2]), ay + (inv[1, 1] * ys + inv[1, 2])
+    def coords(r0: int, r1: int, sx: NDArray, sy: NDArray) -> None:
+        np.add(ax, bx[r0:r1], out=sx)
+        np.add(ay, by[r0:r1], out=sy)
 
     corners = np.abs(inv[:2, :2]) @ np.array([cols, rows]) + np.abs(inv[:2, 2])
     checked = not bool(np.all(corners < sm.LIMIT))
@@ -263,17 +265,21 @@ def warp_perspective(
         m = _half_pixel(m)
     inv = _dst_to_src(m, inverse)
     dst = _output(img, output_shape, out, bord)
-    cols = dst.shape[1]
+    rows, cols = dst.shape[:2]
     xs = np.arange(cols, dtype=np.float64)
+    ys = np.arange(rows, dtype=np.float64)[:, None]
     ax, ay, aw = inv[0, 0] * xs, inv[1, 0] * xs, inv[2, 0] * xs
+    bx, by, bw = (inv[i, 1] * ys + inv[i, 2] for i in range(3))
+    buf = sm.Scratch()
 
-    def coords(r0: int, r1: int) -> tuple[NDArray, NDArray]:
-        ys = np.arange(r0, r1, dtype=np.float64)[:, None]
-        u = ax + (inv[0, 1] * ys + inv[0, 2])
-        v = ay + (inv[1, 1] * ys + inv[1, 2])
-        w = aw + (inv[2, 1] * ys + inv[2, 2])
+    def coords(r0: int, r1: int, sx: NDArray, sy: NDArray) -> None:
+        w = buf.get("w", sx.size).reshape(sx.shape)
+        np.add(ax, bx[r0:r1], out=sx)
+        np.add(ay, by[r0:r1], out=sy)
+        np.add(aw, bw[r0:r1], out=w)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            return np.divide(u, w, out=u), np.divide(v, w, out=v)
+            np.divide(sx, w, out=sx)
+            np.divide(sy, w, out=sy)
 
     src = sm.Source(img, bord, border_value)
     return sm.pull(src, coords, dst, sm.kernel(interp, a), checked=True)
@@ -340,9 +346,12 @@ def remap(
     dst = _output(img, mx.shape, out, bord)
     shift = 0.5 if half_pixel else 0.0
 
-    def coords(r0: int, r1: int) -> tuple[NDArray, NDArray]:
-        x, y = mx[r0:r1].astype(np.float64), my[r0:r1].astype(np.float64)
-        return (x - shift, y - shift) if shift else (x, y)
+    def coords(r0: int, r1: int, sx: NDArray, sy: NDArray) -> None:
+        np.copyto(sx, mx[r0:r1], casting="unsafe")
+        np.copyto(sy, my[r0:r1], casting="unsafe")
+        if shift:
+            np.subtract(sx, shift, out=sx)
+            np.subtract(sy, shift, out=sy)
 
     src = sm.Source(img, bord, border_value)
     return sm.pull(src, coords, dst, sm.kernel(interp, a), checked=True)

@@ -212,6 +212,11 @@ register(
         "warp_affine",
         "opencv-nearest",
         _cases(dtypes=CV_DTYPES, interpolations=("nearest",), borders=NEAR),
+        Lsb(65535, 0.001),
+        reason="exact except where the source position of a pixel is an exact .5 tie: cv2's "
+        "float32 position and the core's float64 one can then round to different neighbours, "
+        "so the difference is a whole pixel value. Measured over thorough runs: 2e-5 to 5e-5 "
+        "of all values (single pixels of 2x enlargements), up to 255 levels",
         bench=_bench_warp(interpolation="nearest"),
     ),
     _warp_entry(
