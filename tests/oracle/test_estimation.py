@@ -75,7 +75,7 @@ def test_outlier_masks_identical_to_cv2(fn, kind, method):
         assert np.array_equal(k1, k2), (name, method, trial)
         assert k1.dtype == np.uint8
         assert k1.shape == (100, 1)
-        assert np.abs(_apply(m1, _GRID) - _apply(m2, _GRID)).max() < 1e-3
+        assert np.abs(_apply(m1, _GRID) - _apply(m2, _GRID)).max() < 1e-4  # measured 1.3e-5
 
 
 def test_degenerate_input_cv2_conventions():

@@ -21,7 +21,10 @@ Refinement: OpenCV runs 10 Levenberg-Marquardt iterations (``refineIters`` for t
 affine estimators) on the inliers. These problems are linear for the affine models,
 so the refined model is the least-squares fit on the inliers, computed here in
 closed form; for homographies the LM is run here to convergence (the minimiser of
-the forward reprojection error), which OpenCV's 10 iterations reach to about 1e-5 px.
+the forward reprojection error). OpenCV stops short of that optimum (its float64 cost
+is the higher one in every case measured; grid positions over the image up to 1.2e-4 px
+apart at the corners for N >= 10, about 1e-5 px at the points), which is not reproduced:
+a 1-ulp float32 change of the input already moves either model by 5e-5 to 9e-5 px there.
 ``refineIters = 1`` (OpenCV stops 3e-3 px short of the optimum) is the one setting not
 reproduced. estimateAffine2D returns the pre-refinement mask; findHomography (5.x)
 recomputes the mask on all points with the final matrix (method 0 too).

@@ -125,7 +125,7 @@ register(
         ),
         compat="estimateAffine2D",
         call=_model_and_mask,
-        tier=Close(atol=1e-4),
+        tier=Close(atol=3e-5),
         reason=_MASK_REASON.format(
             what="10 Levenberg-Marquardt iterations (a linear least-squares problem)",
             size="1.8e-5",
@@ -145,7 +145,7 @@ register(
         ),
         compat="estimateAffinePartial2D",
         call=_model_and_mask,
-        tier=Close(atol=1e-4),
+        tier=Close(atol=3e-5),
         reason=_MASK_REASON.format(
             what="10 Levenberg-Marquardt iterations on 4 parameters (linear least squares)",
             size="1.8e-5",
@@ -159,10 +159,12 @@ register(
         _scene_cases("homography", 20, ("exact", "noisy", "outliers"), (8, 4)),
         compat="findHomography",
         call=_model_and_mask,
-        tier=Close(atol=1e-3),
+        tier=Close(atol=2e-4),
         reason=_MASK_REASON.format(
             what="at most 10 Levenberg-Marquardt iterations on the inliers' reprojection error",
-            size="7.8e-4 (LMEDS, N = 10; cvref's cost is the lower one in every case inspected)",
+            size="1.1e-4 at the grid corners (N >= 20; cvref's float64 cost is the lower one in "
+            "every case inspected: OpenCV stops short of the optimum, and a 1-ulp float32 change "
+            "of the input already moves either model by 5e-5 to 9e-5 px there)",
         )
         + ". A final mask of fewer than 8 points leaves the model out of the comparison (a fit "
         "to garbage: both libraries' matrices are meaningless and differ). N >= 20 here: with "
@@ -183,10 +185,11 @@ register(
         variant="opencv-least-squares",
         compat="findHomography",
         call=_model_and_mask,
-        tier=Close(atol=1e-3),
+        tier=Close(atol=2e-4),
         reason=_MASK_REASON.format(
             what="at most 10 Levenberg-Marquardt iterations on all points (method 0)",
-            size="1.2e-4 (cvref's cost the lower one)",
+            size="1.2e-4 at the grid corners (cvref's float64 cost the lower one in 40 of 40 "
+            "cases inspected)",
         )
         + "; N >= 10 (see findHomography/opencv for fewer points)",
     ),
@@ -234,11 +237,12 @@ register(
         _core_homography,
         _cv2_homography,
         _f32_scene("homography", ("exact", "noisy")),
-        tier=Close(atol=1e-3),
+        tier=Close(atol=2e-4),
         reason="the same optimum of the forward reprojection error (grid positions, px) from "
         "the same float32 points: cvref converges Levenberg-Marquardt from a Hartley-normalised "
-        "DLT, OpenCV stops after 10 iterations from its mean-absolute-deviation DLT (measured "
-        "1.2e-4 px at most for N >= 10)",
+        "DLT, OpenCV stops short of it (its float64 cost is the higher one) from its "
+        "mean-absolute-deviation DLT (measured 1.2e-4 px at most for N >= 10, at the grid "
+        "corners, where a 1-ulp float32 change of the input moves either model by ~5e-5 px)",
         bench=Bench(
             lambda _: Case(_ls_bench()),
             dtypes=("float32",),
