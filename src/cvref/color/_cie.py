@@ -510,17 +510,18 @@ def _ciede2000(a: NDArray, b: NDArray) -> NDArray:
     c1p, c2p = np.hypot(a1p, b1), np.hypot(a2p, b2)
     # selections below are 0/1 multiples (exact here) rather than masked copies, which
     # cost a few ns an element on random masks; x + 360 (x < 0) is x % 360 on (-180, 180]
+    # (out of place, so that a single pair stays in NumPy's scalar arithmetic, which
+    # rounds some functions differently from the array loops, as colour-science does)
     h1p = np.degrees(np.arctan2(b1, a1p))
-    h1p += 360.0 * (h1p < 0)
+    h1p = h1p + 360.0 * (h1p < 0)
     h2p = np.degrees(np.arctan2(b2, a2p))
-    h2p += 360.0 * (h2p < 0)
+    h2p = h2p + 360.0 * (h2p < 0)
     dl = l2 - l1
     dc = c2p - c1p
     zero = (c1p * c2p) == 0
     dh = h2p - h1p
-    dh -= 360.0 * (dh > 180)
-    dh += 360.0 * (dh < -180)
-    np.copyto(dh, 0.0, where=zero)
+    dh = dh - 360.0 * (dh > 180) + 360.0 * (dh < -180)
+    dh = np.where(zero, 0.0, dh)
     dhh = 2 * np.sqrt(c1p * c2p) * np.sin(np.radians(dh / 2))
     l_mean = (l1 + l2) / 2
     cp_mean = (c1p + c2p) / 2
@@ -528,9 +529,7 @@ def _ciede2000(a: NDArray, b: NDArray) -> NDArray:
     # the mean hue: hsum / 2, moved by 180 degrees across the seam ((hsum +- 360) / 2
     # rounds like hsum / 2 +- 180: halving is exact)
     seam = np.logical_not(np.abs(h1p - h2p) <= 180) * (1.0 - 2.0 * (hsum >= 360))
-    h_mean = hsum * 0.5
-    h_mean += 180.0 * seam
-    np.copyto(h_mean, hsum, where=zero)
+    h_mean = np.where(zero, hsum, hsum * 0.5 + 180.0 * seam)
     t = (
         1
         - 0.17 * np.cos(np.radians(h_mean - 30))
