@@ -81,8 +81,6 @@ def map_pixels(
     def kernel(block: NDArray, out: NDArray) -> None:
         out[:] = formula(block)
 
-    if img.ndim == 1:
-        return formula(img[None])[0].astype(dtype)
     return pixel_bands(img, kernel, dtype, channels)
 
 

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.dtypes import is_integer
 from cvref._core.validate import check_choice
-from cvref.color._common import colour_image, map_pixels, pixel_bands, store, unit_scale
+from cvref.color._common import colour_image, pixel_bands, store, unit_scale
 
 __all__ = ["YCBCR_STANDARDS", "rgb_to_ycbcr", "ycbcr_to_rgb"]
 
@@ -112,8 +110,6 @@ def rgb_to_ycbcr(
             plane += offset
             store(out, i, plane)
 
-    if img.ndim == 1:
-        return map_pixels(img, lambda blk: _whole(blk, kernel, img.dtype), img.dtype)
     return pixel_bands(img, kernel, img.dtype)
 
 
@@ -167,15 +163,7 @@ def ycbcr_to_rgb(
             plane *= scale
             store(out, i, plane)
 
-    if img.ndim == 1:
-        return map_pixels(img, lambda blk: _whole(blk, kernel, img.dtype), img.dtype)
     return pixel_bands(img, kernel, img.dtype)
-
-
-def _whole(block: NDArray, kernel: Callable[[NDArray, NDArray], None], dtype: np.dtype) -> NDArray:
-    out = np.empty(block.shape, dtype)
-    kernel(block, out)
-    return out
 
 
 for _f in (rgb_to_ycbcr, ycbcr_to_rgb):
