@@ -57,6 +57,7 @@ _DBL_EPSILON = float(np.finfo(np.float64).eps)
 _FLT_EPSILON = float(np.finfo(np.float32).eps)
 _DEPTHS = (np.dtype(np.float32), np.dtype(np.float64))
 _H = 1e-30  # complex-step size
+_PAIRS = ((0, 1), (0, 2), (1, 2))
 #: OpenCV iterates forever with an EPS-only criteria whose epsilon is never reached.
 _EPS_ONLY_LIMIT = 1000
 
@@ -158,15 +159,40 @@ def _vec_to_mat(r: NDArray[np.float64]) -> tuple[NDArray, NDArray]:
     return rot, jac
 
 
+def _plain_matmul(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``a @ b`` summed left to right from 0 without fused multiply-adds (a C triple loop)."""
+    out = np.zeros((a.shape[0], b.shape[1]))
+    for k in range(a.shape[1]):
+        out = out + a[:, k : k + 1] * b[k : k + 1, :]
+    return out
+
+
+def _orthogonalise(m: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``U V^T`` of `m` as cv::SVD gives it for (near-)orthogonal columns.
+
+    Probed on cv2.SVDecomp: when every pair of columns is orthogonal to within about
+    2.2e-15 relative (``|a.b| / (|a| |b|)``), its Jacobi SVD rotates nothing: V is a
+    permutation, the singular values are ``sqrt(m[0]**2 + m[1]**2 + m[2]**2)`` and U is
+    the columns times their reciprocal, so ``U V^T = m * (1 / w)`` bit for bit (23,000 of
+    23,000 rotations and scaled rotations). Anything less orthogonal goes to LAPACK.
+    """
+    n2 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2]
+    if np.all(n2 > 0):
+        cos = [abs(float(m[:, i] @ m[:, j])) / math.sqrt(n2[i] * n2[j]) for i, j in _PAIRS]
+        if max(cos) < 2e-15:
+            return m * (1.0 / np.sqrt(n2))
+    u, _, vt = np.linalg.svd(m)
+    return u @ vt
+
+
 def _mat_to_vec(m: NDArray[np.float64]) -> tuple[NDArray, NDArray]:
     jac = np.zeros((9, 3))
     if not np.all(np.isfinite(m)) or np.any(np.abs(m) > 100):
         return np.zeros(3), jac
-    u, _, vt = np.linalg.svd(m)
-    rot = u @ vt
+    rot = _orthogonalise(m)
     t = np.array([rot[2, 1] - rot[1, 2], rot[0, 2] - rot[2, 0], rot[1, 0] - rot[0, 1]])
-    s = math.sqrt(float(t @ t)) * 0.5
-    c = min(max((float(np.trace(rot)) - 1.0) * 0.5, -1.0), 1.0)
+    s = math.sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]) * 0.5
+    c = min(max((rot[0, 0] + rot[1, 1] + rot[2, 2] - 1.0) * 0.5, -1.0), 1.0)
     theta = math.acos(c)
     if s < 1e-5:
         if c > 0:
@@ -183,18 +209,30 @@ def _mat_to_vec(m: NDArray[np.float64]) -> tuple[NDArray, NDArray]:
         if abs(x) < abs(y) and abs(x) < abs(z) and (rot[1, 2] > 0) != (y * z > 0):
             z = -z
         v = np.array([x, y, z])
-        return v * (theta / math.sqrt(float(v @ v))), jac
+        return v * (theta / math.sqrt(x * x + y * y + z * z)), jac
     vth = 1.0 / (2.0 * s)
     r = t * (vth * theta)
-    # derivative of t * theta / (2 s) with theta = acos(c), s = sqrt(1 - c^2) from the trace
-    s_tr = math.sqrt(max(1.0 - c * c, 0.0))
-    f = theta / s_tr
-    df = (c * f - 1.0) / (s_tr * s_tr)
+    om = t * vth
+    # The chain rule through var = (t, vth, theta), var2 = (om, theta), in this order of
+    # products with plain sums: the rounding of cv2's Jacobian bit for bit (probed, 300 of
+    # 300 matrices from 1e-4 rad to 3 rad). sin(theta) is s, taken from the vee.
+    dtheta_dtr = -1.0 / s
+    d1 = 0.5 * (-vth * c / s) * dtheta_dtr
+    d2 = 0.5 * dtheta_dtr
+    dvar_dr = np.zeros((5, 9))
     for k, (i, j) in enumerate(((2, 1), (0, 2), (1, 0))):
-        jac[3 * i + j, k] += f / 2.0
-        jac[3 * j + i, k] -= f / 2.0
-    for d in range(3):
-        jac[4 * d, :] += t / 2.0 * df / 2.0
+        dvar_dr[k, 3 * i + j] = 1.0
+        dvar_dr[k, 3 * j + i] = -1.0
+    dvar_dr[3, ::4] = d1
+    dvar_dr[4, ::4] = d2
+    dvar2_dvar = np.zeros((4, 5))
+    dvar2_dvar[:3, :3] = np.eye(3) * vth
+    dvar2_dvar[:3, 3] = t
+    dvar2_dvar[3, 4] = 1.0
+    domega_dvar2 = np.zeros((3, 4))
+    domega_dvar2[:, :3] = np.eye(3) * theta
+    domega_dvar2[:, 3] = om
+    jac = _plain_matmul(_plain_matmul(domega_dvar2, dvar2_dvar), dvar_dr).T
     return r, jac
 
 
@@ -227,6 +265,17 @@ def Rodrigues(
     a positive cosine gives exactly 0 and a negative one (theta near pi) the axis
     ``sqrt((diag R + 1) / 2)`` with the signs of R[0, 1], R[0, 2] (and one more fix
     when x is the smallest component), scaled to theta, and a zero Jacobian.
+
+    Matrix -> vector is bit-exact with cv2, near 0 and near pi included, where acos
+    and the square roots amplify the last bit of the orthogonalised matrix. Three
+    probed facts make it so: cv::SVD rotates nothing when the columns are orthogonal
+    to about 2e-15, so ``U V^T`` is the columns times ``1 / |column|`` (LAPACK's
+    differs in the last bits and left 2.7e-9 near pi); sums are plain left-to-right
+    sums (no BLAS dot, whose FMA changed 7% of vectors); and the Jacobian is the
+    chain rule through ``(t, 1 / (2 s), theta)`` multiplied out in OpenCV's order, with
+    sin(theta) taken as s from the vee, not from the trace as the spec has it. Below
+    0.05 rad the Jacobian's diagonal columns are a cancellation with rounding of
+    eps / theta^2 (1e-4 at 1e-5 rad), so only that order reproduces them.
     """
     arr = _float_array(src, "src")
     depth = arr.dtype

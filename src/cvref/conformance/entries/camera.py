@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 from cvref import camera as core
 from cvref.conformance._registry import Case, Entry, register
-from cvref.conformance._tiers import Close, Divergent
+from cvref.conformance._tiers import Close, Exact
 
 CV = "cvref.compat.opencv."
 _LENGTHS = (0, 4, 5, 8, 12, 14)
@@ -237,8 +237,10 @@ register(
         compat="Rodrigues",
         tier=Close(rtol=1e-10, atol=1e-10),
         reason="vectors with angles 1e-4..10 rad and (scaled) rotation matrices 0.05..pi-0.05: "
-        "the same formulas in float64, the vector->matrix Jacobian by complex step, the SVD "
-        "by LAPACK instead of cv::SVD; measured max |d| 2e-12 (matrix -> vector Jacobian)",
+        "matrix -> vector is bit-exact (cv::SVD's untouched-columns orthogonalisation, plain "
+        "sums, the Jacobian's chain of products in OpenCV's order); vector -> matrix takes "
+        "its Jacobian by complex step, exact to rounding, where OpenCV differentiates "
+        "analytically: measured max |d| 2e-12",
         examples=_RODRIGUES_EXAMPLES,
     ),
     Entry(
@@ -248,12 +250,12 @@ register(
         "cv2.Rodrigues",
         _rodrigues("small"),
         variant="opencv-small-angle",
-        tier=Divergent(2e-4),
-        reason="matrix -> vector below 0.05 rad: OpenCV's Jacobian is the derivative of "
-        "acos(c) / sqrt(1 - c^2) with c = (trace - 1) / 2, whose relative rounding error grows "
-        "as eps / theta^2 (c is within theta^2 / 2 of 1), so both sides carry rounding noise "
-        "of that size in the diagonal columns; the vector itself agrees to 2e-12. Measured "
-        "max |d| 1.2e-4 (Jacobian, theta near 1.3e-5)",
+        tier=Exact(),
+        reason="matrix -> vector below 0.05 rad, Jacobian included: its diagonal columns are "
+        "a cancellation whose rounding grows as eps / theta^2, so they match only with "
+        "OpenCV's exact operation order, which the compat follows (probed: the chain rule "
+        "through (t, 1 / (2 s), theta) with s from |vee(R - R^T)| / 2, products summed left "
+        "to right without FMA); 0 of 3000 probes differed",
     ),
     Entry(
         "Rodrigues",
@@ -262,12 +264,12 @@ register(
         "cv2.Rodrigues",
         _rodrigues("pi"),
         variant="opencv-near-pi",
-        tier=Close(rtol=0, atol=5e-8),
-        reason="matrix -> vector within 1e-3 of pi, the vector only (call drops the Jacobian, "
-        "which grows as 1 / (pi - theta)^3 there and carries that much rounding noise on both "
-        "sides): the axis comes from the diagonal and the re-orthogonalising SVD (LAPACK "
-        "here, cv::SVD there) decides the last bits; the spec's replica measured 2.4e-8",
-        call=lambda f, m: f(m)[0],
+        tier=Exact(),
+        reason="matrix -> vector within 1e-3 of pi, Jacobian included: acos near -1 and the "
+        "diagonal's square roots amplify the last bit of the re-orthogonalised matrix, so "
+        "this needs cv::SVD's result bit for bit; for columns orthogonal to 2e-15 that is "
+        "the columns times 1 / |column| (probed on cv2.SVDecomp), which the compat uses "
+        "(LAPACK's U V^T had left 2.7e-9 here, the spec's replica 2.4e-8)",
     ),
     Entry(
         "projectPoints",
