@@ -89,7 +89,10 @@ def test_rodrigues_special_angles_against_cv2(theta):
     cvr = cv2.Rodrigues(rot)[0].ravel()
     err = np.abs(cv2.Rodrigues(cvr)[0] - rot).max()
     assert err <= max(2.5 * min(theta, np.pi - theta), 1e-7) or theta == 0.0
-    np.testing.assert_allclose(cv.Rodrigues(rot)[0].ravel(), cvr, 0, 5e-8)
+    # the compat reproduces cv2's matrix -> vector bit for bit, Jacobian included
+    got, want = cv.Rodrigues(rot), cv2.Rodrigues(rot)
+    np.testing.assert_array_equal(got[0], want[0])
+    np.testing.assert_array_equal(got[1], want[1])
 
 
 def test_project_points_every_distortion_length_and_behind_camera():
