@@ -65,7 +65,7 @@ from cvref._core.errors import ShapeError
 
 # private helpers of the Lab module, shared on purpose (same OpenCV table builder, splines
 # and clipping); see the report that asks for them to be made public
-from cvref.compat._opencv_lab import (
+from cvref.compat._opencv_cie_tables import (
     _cbrt_spline,
     _clip01,
     _descale,

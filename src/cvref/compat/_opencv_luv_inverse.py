@@ -20,7 +20,7 @@ from double. Rows are split into blocks of 8 pixels (columns ``j < 8 (W // 8)``)
   ``Y ((x k0 + k1) + z k2)``;
 - then clipped to [0, 1]; NaN gives 0 in the blocks and 1 in the tail; the sRGB codes
   evaluate OpenCV's 1024-interval natural cubic spline of the encoding (the one the Lab
-  inverse uses, `cvref.compat._opencv_lab._srgb_spline`).
+  inverse uses, `cvref.compat._opencv_cie_tables._srgb_spline`).
 
 **8U: not exact** (OpenCV's own fixed-point code; everything but Z identified). Bytes give
 L = 100 L8/255, u = 354 u8/255 - 134, v = 262 v8/255 - 140; integer tables built in double:
@@ -52,7 +52,7 @@ from numpy.typing import NDArray
 
 from cvref._core.errors import ShapeError
 from cvref._core.validate import check_array
-from cvref.compat._opencv_lab import _descale, _spline_eval, _srgb_encode, _srgb_spline
+from cvref.compat._opencv_cie_tables import _descale, _spline_eval, _srgb_encode, _srgb_spline
 
 __all__ = [
     "CODES",
