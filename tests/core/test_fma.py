@@ -73,8 +73,22 @@ def _double_rounding_cases(n: int, seed: int) -> tuple[np.ndarray, ...]:
     return a, b, c
 
 
-def test_fma32_where_rounding_twice_fails():
-    a, b, c = _double_rounding_cases(2000, 3)
+def _subnormal_traps(n: int, seed: int) -> tuple[np.ndarray, ...]:
+    """The same trap where the result is a float32 subnormal (spacing 2**-149): c an
+    odd multiple of 2**-149 and ``a b = +-2**-150 (1 - 2**-46)``."""
+    rng = np.random.default_rng(seed)
+    c = (2 * rng.integers(1, 2**22, n) + 1) * 2.0**-149
+    c[rng.uniform(size=n) < 0.5] *= -1
+    sign = np.where(rng.uniform(size=n) < 0.5, 1.0, -1.0)
+    split = rng.integers(-20, 20, n)
+    a = (sign * (1 + 2.0**-23) * 2.0 ** (split - 75)).astype(np.float32)
+    b = ((1 - 2.0**-23) * 2.0 ** (-75 - split)).astype(np.float32)
+    return a, b, c.astype(np.float32)
+
+
+@pytest.mark.parametrize("traps", [_double_rounding_cases, _subnormal_traps])
+def test_fma32_where_rounding_twice_fails(traps):
+    a, b, c = traps(2000, 3)
     twice = (a.astype(np.float64) * b + c).astype(np.float32)
     want = [
         _round(Fraction(float(x)) * Fraction(float(y)) + Fraction(float(z)), np.float32)

@@ -28,6 +28,9 @@ from numpy.typing import ArrayLike, NDArray
 __all__ = ["fma32", "fma64"]
 
 _SPLIT = 134217729.0  # 2**27 + 1
+# float64 bit patterns (sign cleared) of 0 < |x| < 2**-125, minus one: float32's
+# subnormal range with a binade of margin
+_FLT_SUBNORMAL_BITS = np.uint64((1023 - 125) << 52) - np.uint64(1)
 
 
 def _two_sum(a: NDArray, b: NDArray) -> tuple[NDArray, NDArray]:
@@ -88,4 +91,18 @@ def fma32(a: ArrayLike, b: ArrayLike, c: ArrayLike) -> NDArray[np.float32]:
     """
     a, b, c = (np.asarray(v, dtype=np.float32).astype(np.float64) for v in (a, b, c))
     with np.errstate(invalid="ignore", over="ignore"):  # inf - inf in the error terms
-        return _add_round_to_odd(*np.broadcast_arrays(a * b, c)).astype(np.float32)
+        p = a * b
+        s = np.asarray(p + c)
+        # Rounding the float64 sum s to float32 can differ from rounding the exact sum
+        # only if s is a float32 rounding boundary: a midpoint between two float32
+        # (low 29 mantissa bits 1 << 28) or a value in float32's subnormal range, where
+        # the boundaries lie elsewhere (RN64 is monotone, so the exact sum and s are
+        # on the same side of every boundary that s is not). Only those go through
+        # rounding to odd.
+        bits = s.view(np.int64) & 0x7FFFFFFFFFFFFFFF
+        suspect = (bits & 0x1FFFFFFF) == 0x10000000
+        suspect |= (bits - 1).view(np.uint64) < _FLT_SUBNORMAL_BITS
+        if suspect.any():
+            p, c = np.broadcast_arrays(p, c)
+            s[suspect] = _add_round_to_odd(p[suspect], c[suspect])
+        return s.astype(np.float32)
