@@ -101,7 +101,7 @@ _NEW_DTYPES = (np.dtype(np.uint8), np.dtype(np.uint16), np.dtype(np.float32))
 #: Pixels per row chunk of OpenCV's AVX2 warp kernels; the rest of a row is scalar code.
 _VECTOR = 16
 #: Output elements per band (bounded temporaries).
-_BAND = 1 << 14
+_BAND = 1 << 17
 _INT_MIN = -(2**31)
 _CUBIC_A = _F32(-0.75)
 
@@ -210,6 +210,8 @@ def _store(values: NDArray, dtype: np.dtype) -> NDArray:
 
 def _to_int(v: NDArray) -> NDArray[np.int64]:
     """float -> int32 as the SIMD conversions do: out of range and NaN give INT_MIN."""
+    if v.size and v.min() > -(2.0**31) and v.max() < 2.0**31:  # NaN fails both
+        return v.astype(np.int64)
     with np.errstate(invalid="ignore"):
         ok = np.isfinite(v) & (np.abs(v) < 2.0**31)
         return np.where(ok, np.where(ok, v, 0).astype(np.int64), _INT_MIN)
@@ -256,6 +258,17 @@ class _Taps:
         y, vy = _axis(iy, self.h, self.mode)
         return y * self.w + x, _both(vx, vy)
 
+    def inside(self, ix: NDArray, iy: NDArray, reach: int) -> bool:
+        """Whether every window ``[ix, ix + reach] x [iy, iy + reach]`` lies in the
+        image (then no border rule applies and taps can be fetched directly)."""
+        return bool(
+            ix.size
+            and ix.min() >= 0
+            and ix.max() + reach < self.w
+            and iy.min() >= 0
+            and iy.max() + reach < self.h
+        )
+
     def fetch(self, ix: NDArray, iy: NDArray, old: NDArray | None = None) -> NDArray:
         """(n, C) values in the work type; outside taps give the border value
         (CONSTANT) or `old` (TRANSPARENT)."""
@@ -274,24 +287,30 @@ class _Taps:
 def _affine_coords_f32(m: NDArray, y: NDArray, x: NDArray, width: int) -> tuple[NDArray, ...]:
     """Source coordinates of the AVX2 kernel: `m` the float32 inverse, (rows, cols) grids."""
     m0, m1, m2, m3, m4, m5 = (_F32(v) for v in m.reshape(-1)[:6])
-    yf, xf = y.astype(_F32), x.astype(_F32)
-    body = x < width - width % _VECTOR
+    # x and y are full (rows, width) grids: y constant along a row, x = 0..width-1
+    yf, xf = y[:, :1].astype(_F32), x[:1].astype(_F32)
+    nb = width - width % _VECTOR  # the vector body; the last columns are the tail
+    sx, sy = np.empty(x.shape, _F32), np.empty(x.shape, _F32)
     with np.errstate(over="ignore", invalid="ignore"):
         ym1, ym4 = yf * m1, yf * m4
-        sx = np.where(body, fma32(m0, xf, ym1 + m2), fma32(xf, m0, ym1) + m2)
-        sy = np.where(body, fma32(m3, xf, ym4 + m5), fma32(xf, m3, ym4) + m5)
-    return sx.astype(_F32), sy.astype(_F32)
+        sx[:, :nb] = fma32(m0, xf[:, :nb], ym1 + m2)
+        sy[:, :nb] = fma32(m3, xf[:, :nb], ym4 + m5)
+        sx[:, nb:] = fma32(xf[:, nb:], m0, ym1) + m2
+        sy[:, nb:] = fma32(xf[:, nb:], m3, ym4) + m5
+    return sx, sy
 
 
 def _perspective_coords_f32(m: NDArray, y: NDArray, x: NDArray, width: int) -> tuple[NDArray, ...]:
     m0, m1, m2, m3, m4, m5, m6, m7, m8 = (_F32(v) for v in m.reshape(-1))
-    yf, xf = y.astype(_F32), x.astype(_F32)
-    body = x < width - width % _VECTOR
+    yf, xf = y[:, :1].astype(_F32), x[:1].astype(_F32)  # full grids, as for affine
+    nb = width - width % _VECTOR
+    nx, ny, nw = (np.empty(x.shape, _F32) for _ in range(3))
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        ym1, ym4, ym7 = yf * m1, yf * m4, yf * m7
-        nx = np.where(body, fma32(m0, xf, ym1 + m2), fma32(xf, m0, ym1) + m2).astype(_F32)
-        ny = np.where(body, fma32(m3, xf, ym4 + m5), fma32(xf, m3, ym4) + m5).astype(_F32)
-        nw = np.where(body, fma32(m6, xf, ym7 + m8), fma32(xf, m6, ym7) + m8).astype(_F32)
+        rows = ((m0, m1, m2), (m3, m4, m5), (m6, m7, m8))
+        for out, (ma, mb, mc) in zip((nx, ny, nw), rows, strict=True):
+            ym = yf * mb
+            out[:, :nb] = fma32(ma, xf[:, :nb], ym + mc)
+            out[:, nb:] = fma32(xf[:, nb:], ma, ym) + mc
         return nx / nw, ny / nw
 
 
@@ -323,10 +342,16 @@ def _bilinear_f32(
         a = (sx - ix.astype(_F32)).astype(_F32)[:, None]
         b = (sy - iy.astype(_F32)).astype(_F32)[:, None]
     oldw = None if old is None else old.astype(_F32)
-    p00 = taps.fetch(ix, iy, oldw)
-    p01 = taps.fetch(ix + 1, iy, oldw)
-    p10 = taps.fetch(ix, iy + 1, oldw)
-    p11 = taps.fetch(ix + 1, iy + 1, oldw)
+    if taps.inside(ix, iy, 1):
+        i = iy * taps.w + ix
+        p00, p01 = taps.flat[i].astype(_F32), taps.flat[i + 1].astype(_F32)
+        i += taps.w
+        p10, p11 = taps.flat[i].astype(_F32), taps.flat[i + 1].astype(_F32)
+    else:
+        p00 = taps.fetch(ix, iy, oldw)
+        p01 = taps.fetch(ix + 1, iy, oldw)
+        p10 = taps.fetch(ix, iy + 1, oldw)
+        p11 = taps.fetch(ix + 1, iy + 1, oldw)
     with np.errstate(invalid="ignore", over="ignore"):
         v0 = fma32(a, p01 - p00, p00)
         v1 = fma32(a, p11 - p10, p10)
