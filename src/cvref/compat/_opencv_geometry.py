@@ -333,6 +333,31 @@ def _nearest(taps: _Taps, sx: NDArray, sy: NDArray, old: NDArray | None, half_up
     return vals, inside
 
 
+def _bilinear_taps(
+    taps: _Taps, ix: NDArray, iy: NDArray, old: NDArray | None
+) -> tuple[NDArray, ...]:
+    """The four (n, C) float32 taps at (ix, iy) .. (ix + 1, iy + 1): fetched directly
+    where the 2x2 window is inside the image, with the border rule elsewhere."""
+    w, h = taps.w, taps.h
+    if taps.inside(ix, iy, 1):
+        bad = None
+        i = iy * w + ix
+    else:
+        bad = np.flatnonzero(~((ix >= 0) & (ix < w - 1) & (iy >= 0) & (iy < h - 1)))
+        i = np.clip(iy, 0, h - 2) * w + np.clip(ix, 0, w - 2)
+    out = []
+    for dy, dx in ((0, 0), (0, 1), (1, 0), (1, 1)):
+        if w < 2 or h < 2:  # no window is inside: every tap takes the border rule
+            bad, p = np.arange(ix.size), np.empty((ix.size, taps.c), _F32)
+        else:
+            p = taps.flat[i + (dy * w + dx)].astype(_F32)
+        if bad is not None and bad.size:
+            sub = None if old is None else old[bad]
+            p[bad] = taps.fetch(ix[bad] + dx, iy[bad] + dy, sub)
+        out.append(p)
+    return tuple(out)
+
+
 def _bilinear_f32(
     taps: _Taps, sx: NDArray, sy: NDArray, old: NDArray | None, dtype: np.dtype
 ) -> tuple[NDArray, NDArray | None]:
@@ -342,16 +367,7 @@ def _bilinear_f32(
         a = (sx - ix.astype(_F32)).astype(_F32)[:, None]
         b = (sy - iy.astype(_F32)).astype(_F32)[:, None]
     oldw = None if old is None else old.astype(_F32)
-    if taps.inside(ix, iy, 1):
-        i = iy * taps.w + ix
-        p00, p01 = taps.flat[i].astype(_F32), taps.flat[i + 1].astype(_F32)
-        i += taps.w
-        p10, p11 = taps.flat[i].astype(_F32), taps.flat[i + 1].astype(_F32)
-    else:
-        p00 = taps.fetch(ix, iy, oldw)
-        p01 = taps.fetch(ix + 1, iy, oldw)
-        p10 = taps.fetch(ix, iy + 1, oldw)
-        p11 = taps.fetch(ix + 1, iy + 1, oldw)
+    p00, p01, p10, p11 = _bilinear_taps(taps, ix, iy, oldw)
     with np.errstate(invalid="ignore", over="ignore"):
         v0 = fma32(a, p01 - p00, p00)
         v1 = fma32(a, p11 - p10, p10)
