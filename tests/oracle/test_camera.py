@@ -124,3 +124,36 @@ def test_distortion_vector_lengths():
     with pytest.raises(ValueError, match="4, 5, 8, 12 or 14"):
         camera.distortion_coefficients(np.zeros(6))
     assert camera.DISTORTION_ORDER[4] == "k3"
+
+
+def test_optimal_new_camera_matrix_outer_rectangle_is_the_border_only():
+    # strong barrel distortion: the 5 default steps throw interior grid points past the fold
+    k = np.array([[6 * 512 / 8.8, 0.0, 256.0], [0.0, 6 * 485 / 6.6, 242.5], [0.0, 0.0, 1.0]])
+    d = np.array([-0.3, -0.3, 0.0, 0.0])
+    w, h = 512, 485
+    gx, gy = np.meshgrid(np.arange(9) * (w - 1) / 8, np.arange(9) * (h - 1) / 8)
+    grid = cv2.undistortPoints(np.stack([gx, gy], -1).reshape(-1, 1, 2), k, d).reshape(9, 9, 2)
+    rim = np.ones((9, 9), bool)
+    rim[1:-1, 1:-1] = False
+    new_k, _ = cv2.getOptimalNewCameraMatrix(k, d, (w, h), 1.0)
+    # alpha = 1 maps the outer rectangle onto the whole image, so it can be read back
+    lo = -new_k[[0, 1], 2] / new_k[[0, 1], [0, 1]]
+    hi = lo + np.array([w - 1, h - 1]) / new_k[[0, 1], [0, 1]]
+    np.testing.assert_allclose(lo, grid[rim].min(0), 0, 1e-12)
+    np.testing.assert_allclose(hi, grid[rim].max(0), 0, 1e-12)
+    assert (grid[~rim].min(0) < lo - 0.1).any() or (grid[~rim].max(0) > hi + 0.1).any()
+    for centred in (False, True):
+        got = cv.getOptimalNewCameraMatrix(k, d, (w, h), 1.0, None, centred)
+        want = cv2.getOptimalNewCameraMatrix(k, d, (w, h), 1.0, None, centred)
+        np.testing.assert_array_equal(got[0], want[0])
+        assert got[1] == tuple(want[1])
+
+
+def test_undistort_points_with_a_tilt_is_bit_exact():
+    rng = np.random.default_rng(3)
+    k = np.array([[500.0, 0.0, 300.0], [0.0, 520.0, 200.0], [0.0, 0.0, 1.0]])
+    pts = rng.uniform(0, 600, (200, 1, 2))
+    for tau in rng.uniform(-0.15, 0.15, (10, 2)):
+        d = np.zeros(14)
+        d[:2], d[12:] = (-0.2, 0.05), tau
+        np.testing.assert_array_equal(cv.undistortPoints(pts, k, d), cv2.undistortPoints(pts, k, d))

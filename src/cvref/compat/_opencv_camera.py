@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 from cvref._core.errors import ShapeError
 from cvref._core.fma import fma64
 from cvref._core.validate import check_array, check_image, check_real
-from cvref.camera._distortion import _untilt, apply_distortion
+from cvref.camera._distortion import apply_distortion
 
 __all__ = [
     "TERM_CRITERIA_COUNT",
@@ -55,6 +55,8 @@ TERM_CRITERIA_EPS = 2
 _CV_16SC2, _CV_32FC1, _CV_32FC2 = 35, 5, 37
 _DBL_EPSILON = float(np.finfo(np.float64).eps)
 _FLT_EPSILON = float(np.finfo(np.float32).eps)
+_FLT_MAX = float(np.finfo(np.float32).max)
+_INT_MIN, _INT_MAX = -(2**31), 2**31 - 1
 _DEPTHS = (np.dtype(np.float32), np.dtype(np.float64))
 _H = 1e-30  # complex-step size
 _PAIRS = ((0, 1), (0, 2), (1, 2))
@@ -419,7 +421,7 @@ def _undistort_normalised(
     use_count = bool(kind & TERM_CRITERIA_COUNT)
     use_eps = bool(kind & TERM_CRITERIA_EPS)
     plain_x, plain_y = x, y
-    x0, y0 = _untilt(x, y, d)
+    x0, y0 = _untilt_cv(x, y, d)
     x, y = x0.copy(), y0.copy()
     k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4 = d[:12]
     alpha = np.ones_like(x)
@@ -458,6 +460,32 @@ def _undistort_normalised(
             active[idx[neg]] = False
             j += 1
     return x, y
+
+
+def _untilt_cv(x: NDArray, y: NDArray, d: NDArray) -> tuple[NDArray, NDArray]:
+    """``T^-1 [x, y, 1]`` with OpenCV's rounding (no tilt: unchanged).
+
+    ``R = R_y(tau_y) R_x(tau_x)`` and ``T^-1 = R^T P^-1`` (``P^-1`` as in
+    `inverse_tilt_matrix`) are multiplied out left to right without fused multiply-adds
+    and the trigonometry is libm's. numpy's matmul gave a different last bit in 1 of 4
+    inverse tilt matrices, moving undistorted points by about 1e-17 (with a tilt alone
+    0 of 6000 probed points now differ from cv2, 361 did).
+    """
+    tx, ty = float(d[12]), float(d[13])
+    if tx == 0 and ty == 0:
+        return x, y
+    cx, sx, cy, sy = math.cos(tx), math.sin(tx), math.cos(ty), math.sin(ty)
+    rx = np.array([[1.0, 0.0, 0.0], [0.0, cx, sx], [0.0, -sx, cx]])
+    ry = np.array([[cy, 0.0, -sy], [0.0, 1.0, 0.0], [sy, 0.0, cy]])
+    r = _plain_matmul(ry, rx)
+    i33 = 1.0 / r[2, 2]
+    pinv = np.array([[i33, 0.0, r[0, 2] * i33], [0.0, i33, r[1, 2] * i33], [0.0, 0.0, 1.0]])
+    t = _plain_matmul(r.T.copy(), pinv)
+    u = t[0, 0] * x + t[0, 1] * y + t[0, 2]
+    v = t[1, 0] * x + t[1, 1] * y + t[1, 2]
+    w = t[2, 0] * x + t[2, 1] * y + t[2, 2]
+    inv = 1.0 / w
+    return u * inv, v * inv
 
 
 def _pixel_error(x: NDArray, y: NDArray, u: NDArray, v: NDArray, k: NDArray, d: NDArray) -> NDArray:
@@ -674,7 +702,12 @@ def undistort(
 def _rectangles(
     k: NDArray, d: NDArray, n: int, size: tuple[int, int], p: NDArray | None
 ) -> tuple[tuple[float, ...], tuple[float, ...]]:
-    """Inner and outer (x, y, w, h) of the undistorted 9x9 grid of pixel centres."""
+    """Inner and outer (x, y, w, h) of the undistorted border of a 9x9 grid of pixel centres.
+
+    Only the 32 border points count, for the outer rectangle too (see
+    `getOptimalNewCameraMatrix`). The values are float64 scalars, so that degenerate
+    grids give inf and NaN instead of raising.
+    """
     w, h = size
     steps = 9
     gx = np.array([j * (w - 1) / (steps - 1) for j in range(steps)])
@@ -688,14 +721,34 @@ def _rectangles(
         ww = p[2, 0] * x + p[2, 1] * y + p[2, 2]
         x, y = xw / ww, yw / ww
     gxs, gys = x.reshape(steps, steps), y.reshape(steps, steps)
-    left, right = float(gxs[:, 0].max()), float(gxs[:, -1].min())
-    top, bottom = float(gys[0, :].max()), float(gys[-1, :].min())
-    ox0, ox1 = float(x.min()), float(x.max())
-    oy0, oy1 = float(y.min()), float(y.max())
+    left, right = _extreme(gxs[:, 0], max), _extreme(gxs[:, -1], min)
+    top, bottom = _extreme(gys[0, :], max), _extreme(gys[-1, :], min)
+    rim = np.zeros((steps, steps), bool)
+    rim[[0, -1], :] = rim[:, [0, -1]] = True
+    ox0, ox1 = _extreme(gxs[rim], min), _extreme(gxs[rim], max)
+    oy0, oy1 = _extreme(gys[rim], min), _extreme(gys[rim], max)
     return (left, top, right - left, bottom - top), (ox0, oy0, ox1 - ox0, oy1 - oy0)
 
 
-def _intersect(x: int, y: int, w: int, h: int, width: int, height: int) -> tuple[int, int, ...]:
+def _extreme(values: NDArray, pick: Any) -> np.float64:
+    """`pick` (min or max) of the non-NaN `values` and the start value +FLT_MAX (min) or
+    -FLT_MAX (max)."""
+    start = _FLT_MAX if pick is min else -_FLT_MAX
+    kept = values[~np.isnan(values)]
+    return np.float64(pick(start, pick(kept)) if kept.size else start)
+
+
+def _saturate(v: float) -> int:
+    """A whole-valued double to int32 as cv::saturate_cast: clamped, NaN to INT_MIN."""
+    if math.isnan(v):
+        return _INT_MIN
+    return int(min(max(v, _INT_MIN), _INT_MAX))
+
+
+def _intersect(
+    x: int, y: int, w: int, h: int, width: int, height: int
+) -> tuple[int, int, int, int]:
+    """``Rect(x, y, w, h) & Rect(0, 0, width, height)`` without int32 overflow."""
     x0, y0 = max(x, 0), max(y, 0)
     x1, y1 = min(x + w, width), min(y + h, height)
     if x1 <= x0 or y1 <= y0:
@@ -739,12 +792,24 @@ def getOptimalNewCameraMatrix(
     -----
     A 9x9 grid over the pixel centres is undistorted with the default 5-iteration
     `undistortPoints`; the inner rectangle is bounded by the innermost points of the
-    border rows and columns, the outer one is the bounding box. Without centring:
+    border rows and columns, the outer one is the bounding box of the 32 border points
+    (the interior points do not count). Without centring:
     ``fx0 = (W' - 1) / inner_w``, ``cx0 = -fx0 inner_x`` (likewise y and the outer
     rectangle), blended ``(1 - alpha) inner + alpha outer``; the ROI is the inner
     rectangle under the new matrix, rounded. With centring the scale is the blend of
     the largest (inner) and smallest (outer) ratio of the half-sizes, and the ROI is
     the scaled inner rectangle, ceil for its origin and floor for its size.
+
+    Measured against cv2 (black box): with strong barrel distortion (k1, k2 near -0.3)
+    the 5 steps throw some grid points past the fold, far outside the image (cv2's own
+    `undistortPoints` returns the same values); OpenCV's outer rectangle ignores such a
+    point when it is interior. The bounding box of all 81 points differed in 8 of 5000
+    cases of the registry's generator and in 74 of 5000 with k1, k2 in [-0.3, -0.2].
+    The running extremes skip NaN points and start at -+FLT_MAX, so a border side whose
+    points all lie beyond 3.4e38 counts as FLT_MAX (seen for the inner rectangle; the
+    outer one is assumed alike). The ROI's doubles are converted to
+    int32 with saturation (NaN to INT_MIN) before the intersection with the image. With
+    these, 0 of 25,000 generated cases with the coefficients scaled 1x to 50x differ.
     """
     k = _camera(cameraMatrix)
     d, n = _dist(distCoeffs)
@@ -752,44 +817,58 @@ def getOptimalNewCameraMatrix(
     nw, nh = (w, h) if newImgSize is None else _size(newImgSize, "newImgSize")
     if nw * nh == 0:
         nw, nh = w, h
-    a = check_real(alpha, "alpha")
+    a = np.float64(check_real(alpha, "alpha"))
     out = k.copy()
-    if centerPrincipalPoint:
-        cx0, cy0 = k[0, 2], k[1, 2]
-        cx, cy = (nw - 1) * 0.5, (nh - 1) * 0.5
-        inner, outer = _rectangles(k, d, n, (w, h), k)
-
-        def ratios(rc: tuple[float, ...], pick: Any) -> float:
-            x, y, rw, rh = rc
-            return pick(
-                pick(pick(cx / (cx0 - x), cy / (cy0 - y)), cx / (x + rw - cx0)), cy / (y + rh - cy0)
-            )
-
-        s0, s1 = ratios(inner, max), ratios(outer, min)
-        s = s0 * (1 - a) + s1 * a
-        out[0, 0] = k[0, 0] * s
-        out[1, 1] = k[1, 1] * s
-        out[0, 2], out[1, 2] = cx, cy
-        x, y, rw, rh = inner
-        roi = (
-            math.ceil((x - cx0) * s + cx),
-            math.ceil((y - cy0) * s + cy),
-            math.floor(rw * s),
-            math.floor(rh * s),
-        )
-    else:
-        inner, outer = _rectangles(k, d, n, (w, h), None)
-        fx0, fy0 = (nw - 1) / inner[2], (nh - 1) / inner[3]
-        cx0, cy0 = -fx0 * inner[0], -fy0 * inner[1]
-        fx1, fy1 = (nw - 1) / outer[2], (nh - 1) / outer[3]
-        cx1, cy1 = -fx1 * outer[0], -fy1 * outer[1]
-        out[0, 0] = fx0 * (1 - a) + fx1 * a
-        out[1, 1] = fy0 * (1 - a) + fy1 * a
-        out[0, 2] = cx0 * (1 - a) + cx1 * a
-        out[1, 2] = cy0 * (1 - a) + cy1 * a
-        inner2, _ = _rectangles(k, d, n, (w, h), out)
-        roi = tuple(round(v) for v in inner2)  # type: ignore[assignment]
+    with np.errstate(all="ignore"):  # a degenerate grid gives inf and NaN, as in OpenCV
+        if centerPrincipalPoint:
+            roi = _centred(k, d, n, (w, h), (nw, nh), a, out)
+        else:
+            inner, outer = _rectangles(k, d, n, (w, h), None)
+            fx0, fy0 = (nw - 1) / inner[2], (nh - 1) / inner[3]
+            cx0, cy0 = -fx0 * inner[0], -fy0 * inner[1]
+            fx1, fy1 = (nw - 1) / outer[2], (nh - 1) / outer[3]
+            cx1, cy1 = -fx1 * outer[0], -fy1 * outer[1]
+            out[0, 0] = fx0 * (1 - a) + fx1 * a
+            out[1, 1] = fy0 * (1 - a) + fy1 * a
+            out[0, 2] = cx0 * (1 - a) + cx1 * a
+            out[1, 2] = cy0 * (1 - a) + cy1 * a
+            inner2, _ = _rectangles(k, d, n, (w, h), out)
+            roi = tuple(_saturate(np.rint(v)) for v in inner2)
     return out, _intersect(*roi, nw, nh)
+
+
+def _centred(
+    k: NDArray,
+    d: NDArray,
+    n: int,
+    size: tuple[int, int],
+    new_size: tuple[int, int],
+    a: np.float64,
+    out: NDArray,
+) -> tuple[int, ...]:
+    """centerPrincipalPoint: fill `out` and return the unclipped ROI."""
+    cx0, cy0 = k[0, 2], k[1, 2]
+    cx, cy = np.float64((new_size[0] - 1) * 0.5), np.float64((new_size[1] - 1) * 0.5)
+    inner, outer = _rectangles(k, d, n, size, k)
+
+    def ratios(rc: tuple[np.float64, ...], pick: Any) -> np.float64:
+        x, y, rw, rh = rc
+        return pick(
+            pick(pick(cx / (cx0 - x), cy / (cy0 - y)), cx / (x + rw - cx0)), cy / (y + rh - cy0)
+        )
+
+    s0, s1 = ratios(inner, max), ratios(outer, min)
+    s = s0 * (1 - a) + s1 * a
+    out[0, 0] = k[0, 0] * s
+    out[1, 1] = k[1, 1] * s
+    out[0, 2], out[1, 2] = cx, cy
+    x, y, rw, rh = inner
+    return (
+        _saturate(np.ceil((x - cx0) * s + cx)),
+        _saturate(np.ceil((y - cy0) * s + cy)),
+        _saturate(np.floor(rw * s)),
+        _saturate(np.floor(rh * s)),
+    )
 
 
 def calibrationMatrixValues(

@@ -175,12 +175,10 @@ def _image_cases(draw: st.DrawFn) -> Case:
 def _optimal_cases(draw: st.DrawFn) -> Case:
     rng = np.random.default_rng(draw(_SEEDS))
     k, size = _camera(rng)
+    # The full coefficient range: with strong barrel distortion (k1, k2 near -0.3) the
+    # 5-step undistortion throws grid points past the fold; OpenCV's outer rectangle
+    # ignores the interior ones (measured: 0 of 25,000 differ, coefficients up to 50x).
     d = _dist(rng, int(rng.choice(_LENGTHS)))
-    if d is not None:
-        # Not emulated: with strong barrel distortion (about k1, k2 < -0.2) the 5-step
-        # undistortion of the grid corners lands beyond the fold and OpenCV's outer
-        # rectangle differs from cvref's (1 case in 275 of the thorough profile).
-        d = d * 0.5
     alpha = float(rng.choice([0.0, 1.0, rng.uniform(-0.2, 1.5)]))
     new = None if rng.uniform() < 0.6 else tuple(int(v) for v in rng.integers(40, 641, 2))
     return Case((k, d, size, alpha, new, bool(rng.uniform() < 0.5)), label=f"alpha {alpha:.3g}")
@@ -358,6 +356,30 @@ register(
         "cv2.getOptimalNewCameraMatrix",
         _optimal_cases,
         compat="getOptimalNewCameraMatrix",
+        examples=(
+            *(
+                Case(
+                    (_course_k(6.0), np.array([-0.3, -0.3, 0.0, 0.0]), (512, 485), 1.0, None, c),
+                    label=f"interior points past the fold, centred {c}",
+                )
+                for c in (False, True)
+            ),
+            Case(
+                (_course_k(6.0), np.array([-0.1, 0.0, 0.0, 0.0]), (1, 1), 0.5, None, False),
+                label="1x1 image: NaN matrix",
+            ),
+            Case(
+                (
+                    np.array([[538.8, -1.3, 314.7], [0.0, 540.5, 171.7], [0.0, 0.0, 1.0]]),
+                    np.array([-4.64, -2.94, -0.06, 0.15, 0.57]),
+                    (607, 318),
+                    0.11,
+                    (215, 338),
+                    True,
+                ),
+                label="ROI beyond int32",
+            ),
+        ),
     ),
     Entry(
         "calibrationMatrixValues",
