@@ -535,6 +535,8 @@ def undistortPoints(
     ``TERM_CRITERIA_EPS`` the iteration also stops when the pixel re-projection error
     is below epsilon, and a step that increases it is rejected and the next one
     halved (5.1's damping). Then ``[X, Y, W] = P R [x, y, 1]``, output (X / W, Y / W).
+    Bit-exact with cv2 (probed): ``P R`` summed left to right without FMA, each
+    coordinate ``(m0 x + m1 y) + m2``, and ``X (1 / W)``.
     """
     pts, depth = _points(src, "src", 2)
     k = _camera(cameraMatrix)
@@ -545,7 +547,7 @@ def undistortPoints(
         p = check_array(P, "P", ndim=2).astype(np.float64)
         if p.shape not in ((3, 3), (3, 4)):
             raise ShapeError(f"P must be 3x3 or 3x4, got shape {p.shape}")
-        m = p[:, :3] @ m
+        m = _plain_matmul(p[:, :3], m)  # plain sums, as cv2 (numpy's matmul: 55% of cases differ)
     xw = m[0, 0] * x + m[0, 1] * y + m[0, 2]
     yw = m[1, 0] * x + m[1, 1] * y + m[1, 2]
     ww = m[2, 0] * x + m[2, 1] * y + m[2, 2]

@@ -299,10 +299,10 @@ register(
         "cv2.undistortPoints",
         lambda: _undistort_cases(False),
         compat="undistortPoints",
-        tier=Close(rtol=1e-12, atol=1e-12),
-        reason="OpenCV's 5-step fixed-point iteration with its operation order (reciprocal "
-        "focal lengths, closed-form inverse tilt); measured identical except a few 1e-17 "
-        "differences with a tilt",
+        tier=Exact(),
+        reason="OpenCV's 5-step fixed-point iteration with its operation order: reciprocal "
+        "focal lengths, the inverse tilt as R^T P^-1 multiplied left to right, P R with "
+        "plain sums (NumPy's matmul rounds otherwise in the last bit)",
     ),
     Entry(
         "undistortPoints",
@@ -311,11 +311,10 @@ register(
         "cv2.undistortPoints",
         lambda: _undistort_cases(True),
         variant="opencv-criteria",
-        tier=Close(rtol=1e-10, atol=1e-10),
+        tier=Exact(),
         reason="criteria with TERM_CRITERIA_EPS: the stop and the step-halving decisions "
-        "compare a pixel re-projection error whose last bits depend on the evaluation "
-        "order; a decision flipped by rounding moves the result by one (tiny) iteration. "
-        "Measured max |d| 1.3e-13",
+        "compare a pixel re-projection error, so they need the last bits of every step; "
+        "with OpenCV's evaluation order (see undistortPoints/opencv) they agree",
     ),
     Entry(
         "undistortImagePoints",
@@ -324,7 +323,7 @@ register(
         "cv2.undistortImagePoints",
         lambda: _undistort_cases(False).map(lambda c: Case(c.args[:3], label=c.label)),
         compat="undistortImagePoints",
-        tier=Close(rtol=1e-12, atol=1e-12),
+        tier=Exact(),
         reason="undistortPoints with P = K (see undistortPoints/opencv)",
     ),
     Entry(
