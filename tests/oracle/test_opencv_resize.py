@@ -79,3 +79,31 @@ def test_full_hd_bilinear_is_exact(dtype):
     img = _img((270, 480, 3), dtype)
     for size in [(320, 180), (960, 540), (1001, 37)]:
         assert np.array_equal(ours.resize(img, size), cv2.resize(img, size))
+
+
+def test_lanczos_float32_border_weights_are_exact():
+    """Impulse columns read each output column's 8 weights; those of sources f < 2
+    (taps left of the image) come from the float32 distances f32(a + 3) - k."""
+    w = 40
+    for dw in (920, 23, 57):
+        for j in range(6):
+            img = np.zeros((3, w), np.float32)
+            img[:, j] = 1
+            ref = cv2.resize(img, (dw, 3), interpolation=cv2.INTER_LANCZOS4)
+            assert np.array_equal(ours.resize(img, (dw, 3), interpolation=4), ref)
+    img = _img((30, 31, 3), np.float32)
+    for size in [(97, 5), (5, 97), (250, 250)]:
+        ref = cv2.resize(img, size, interpolation=cv2.INTER_LANCZOS4)
+        assert np.array_equal(ours.resize(img, size, interpolation=4), ref)
+
+
+@pytest.mark.parametrize("interpolation", [2, 4])
+@pytest.mark.parametrize("width", [8, 13, 21])
+def test_uint16_kernel_vertical_order(interpolation, width):
+    """uint16 CUBIC sums from the last tap down over whole groups of 8 values of a
+    row (from the first tap up for the rest); uint16 LANCZOS4 from the first tap up."""
+    rng = np.random.default_rng(0)
+    img = rng.integers(0, 65536, (29, width, 3)).astype(np.uint16)
+    for size in [(width, 83), (width + 5, 17), (3 * width, 61)]:
+        ref = cv2.resize(img, size, interpolation=interpolation)
+        assert np.array_equal(ours.resize(img, size, interpolation=interpolation), ref)

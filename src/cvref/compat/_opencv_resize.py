@@ -29,12 +29,17 @@ index, weight) per destination column and per destination row.
   2) >> 2``; otherwise ``rne(sum * f32(1 / area))``), other downscales weight the
   box overlaps (float32), and upscaling is LINEAR with OpenCV's area coordinates.
 - float32 and uint16: float32 weights and sums (no fused multiply-add), integer
-  outputs rounded half to even and saturated.
+  outputs rounded half to even and saturated. The CUBIC / LANCZOS4 vertical sums run
+  from the last tap down over the first ``L - L % n`` values of a row (``L = W C``;
+  float32: n = 4; uint16 CUBIC: n = 8), from the first tap up elsewhere and for
+  uint16 LANCZOS4. Lanczos distances are float32 (``f32(a + 3) - k``), which differs
+  from the double ones for sources ``f < 2``.
 
 With IPP on (OpenCV's default, ``ipp=True``) OpenCV hands 8U CUBIC and 16U/32F
-LINEAR, CUBIC and LANCZOS4 to Intel IPP, whose arithmetic is not public; this
-module computes OpenCV's own kernels there, which is what ``cv2.ipp.setUseIPP(False)``
-gives, and the conformance entries ``resize/opencv-ipp-*`` measure the difference.
+LINEAR and CUBIC to Intel IPP, whose arithmetic is not public; this module computes
+OpenCV's own kernels there, which is what ``cv2.ipp.setUseIPP(False)`` gives, and the
+conformance entries ``resize/cv2-ipp-*`` measure the difference. LANCZOS4 gives the
+native results with IPP on too (measured for 8U, 16U and 32F).
 """
 
 from __future__ import annotations
@@ -151,10 +156,15 @@ _LANCZOS_PHASES = np.array(
 def _lanczos4_weights(a: NDArray[np.float32]) -> NDArray[np.float32]:
     """Lanczos-4 weights of taps -3..+4 for fractions `a`, in OpenCV's order:
     float32 values of ``sin(pi d) sin(pi d / 4) / (pi d / 4)**2`` from a phase table,
-    a float32 running sum, and a multiplication by its float32 reciprocal."""
-    x = a.astype(np.float64)[:, None]
-    y0 = -(x + 3) * (math.pi / 4)
-    d = x + 3 - np.arange(8)[None, :]
+    a float32 running sum, and a multiplication by its float32 reciprocal.
+
+    The distances are float32: ``r = f32(a + 3)`` and ``d = r - k`` (OpenCV adds the
+    int 3 to the float fraction before going to double). ``r`` rounds only when `a`
+    is finer than ``2**-22``, i.e. for sources ``f < 2`` (taps ``s <= 1``); elsewhere
+    it equals the double sum."""
+    r = (a.astype(_F32) + _F32(3)).astype(_F32)[:, None]
+    y0 = -r.astype(np.float64) * (math.pi / 4)
+    d = (r - np.arange(8, dtype=_F32)[None, :]).astype(_F32).astype(np.float64)
     y = -d * (math.pi / 4)
     num = _LANCZOS_PHASES[:, 0] * np.sin(y0) + _LANCZOS_PHASES[:, 1] * np.cos(y0)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -258,19 +268,20 @@ def _finish_float(acc: NDArray, dtype: np.dtype) -> NDArray:
     return np.clip(np.rint(acc), info.min, info.max).astype(dtype)
 
 
-def _float_vertical(dtype: np.dtype, *, simd_reversed: bool = False) -> Any:
-    """Vertical pass in float32, tap by tap; with `simd_reversed` (CUBIC, LANCZOS4)
-    the first ``L - L % 4`` values of each row (L = W C) sum from the last tap down,
-    as OpenCV's 4-lane loop does, the rest from the first tap up."""
+def _float_vertical(dtype: np.dtype, *, reversed_lanes: int = 0) -> Any:
+    """Vertical pass in float32, tap by tap; with `reversed_lanes` = n > 0 the first
+    ``L - L % n`` values of each row (L = W C) sum from the last tap down, as OpenCV's
+    n-lane loop does, the rest from the first tap up (float32 CUBIC and LANCZOS4:
+    n = 4; uint16 CUBIC: n = 8; uint16 LANCZOS4 sums from the first tap up)."""
 
     def vertical(taps: list[NDArray], w: NDArray, _r0: int) -> NDArray:
         acc = taps[0] * _column(w[:, 0], taps[0].ndim)
         for k in range(1, len(taps)):
             acc = acc + taps[k] * _column(w[:, k], taps[k].ndim)
-        if simd_reversed:
+        if reversed_lanes:
             shape = acc.shape
             flat = acc.reshape(len(w), -1)
-            vec = flat.shape[1] - flat.shape[1] % 4
+            vec = flat.shape[1] - flat.shape[1] % reversed_lanes
             n = len(taps)
             rev = taps[n - 1].reshape(len(w), -1)[:, :vec] * w[:, n - 1 : n]
             for k in range(n - 2, -1, -1):
@@ -461,7 +472,7 @@ def resize(
         Whether the emulated OpenCV has IPP on (its default). Not an OpenCV argument;
         both settings compute OpenCV's own kernels (see the module notes), so the
         results equal ``cv2.ipp.setUseIPP(False)`` and differ from IPP's on the cases
-        IPP takes (8U CUBIC, 16U/32F LINEAR, CUBIC, LANCZOS4).
+        IPP takes (8U CUBIC, 16U/32F LINEAR and CUBIC).
 
     Returns
     -------
@@ -546,5 +557,7 @@ def _resize(img: NDArray, code: int, dw: int, dh: int, isx: float, isy: float) -
     ytab = _kernel_axis(dh, sh, sy, code)
     if img.dtype == np.uint8:
         return _cubic_u8(img, xtab, ytab, code)
-    vertical = _float_vertical(img.dtype, simd_reversed=True)
+    # reversed lanes: float32 4; uint16 CUBIC 8, uint16 LANCZOS4 none (first tap up)
+    lanes = 4 if img.dtype == np.float32 else (8 if code == _CUBIC else 0)
+    vertical = _float_vertical(img.dtype, reversed_lanes=lanes)
     return _separable(img, xtab, ytab, vertical, img.dtype, integer=False)

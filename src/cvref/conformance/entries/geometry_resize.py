@@ -71,7 +71,7 @@ register(
         "opencv",
         CV + "resize",
         "cv2.resize",
-        _cases((0, 3, 6), ("float32", "uint16")),
+        _cases((0, 3, 4, 6), ("float32", "uint16")),  # LANCZOS4 stays native with IPP on
         variant="cv2-float",
     ),
     Entry(
@@ -137,13 +137,8 @@ register(
         _no_ipp,
         "cv2.resize",
         _cases((4,), ("float32",)),
-        variant="cv2-lanczos-f32",
+        variant="cv2-lanczos-f32",  # exact since the float32 distances f32(a + 3) - k
         ipp=False,
-        tier=Close(rtol=0, atol=1e-6),
-        reason="float32 INTER_LANCZOS4: the output columns (rows) whose 8 taps start left of "
-        "(above) the image use weights a few float32 ulps off those of the table formula, in a "
-        "way not pinned down; everything else is bit-exact. Measured on 0..255 data: 91.8% of "
-        "values exact, max 1.2e-4 (about 5e-7 of the range)",
     ),
     Entry(
         "resize",
@@ -151,13 +146,7 @@ register(
         _no_ipp,
         "cv2.resize",
         _cases((2, 4), ("uint16",)),
-        variant="cv2-u16-cubic",
+        variant="cv2-u16-cubic",  # vertical sums: CUBIC 8 lanes reversed, LANCZOS4 forward
         ipp=False,
-        tier=Lsb(1, 0.01),
-        reason="uint16 INTER_CUBIC / INTER_LANCZOS4 (IPP off): OpenCV's 16-bit vertical pass "
-        "rounds in an order not reproduced; cvref uses the float32 path. Never more than one "
-        "level; how often depends on the content: on uniform random images 0.0016% (cubic) "
-        "and 0.15-0.17% (Lanczos) of values differ, and over a whole registry run with "
-        "constant, narrow and extreme-valued images up to 0.48%",
     ),
 )
