@@ -8,7 +8,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.validate import check_choice
-from cvref.color._common import colour_image, float_type, map_pixels, pixel_bands, unit_scale
+from cvref.color._common import (
+    BAND_PIXELS,
+    colour_image,
+    float_type,
+    map_pixels,
+    pixel_bands,
+    unit_scale,
+)
 
 __all__ = [
     "WHITES",
@@ -491,12 +498,15 @@ def delta_e(lab1: ArrayLike, lab2: ArrayLike, *, method: str = "CIE 2000") -> ND
     if m == "CIE 1976":
         return np.sqrt(np.sum((a - b) ** 2, axis=-1))
     if a.shape == b.shape and a.ndim > 1:  # element-wise: in cache-sized bands of pairs
-        pairs = np.concatenate([a.reshape(-1, 3), b.reshape(-1, 3)], axis=1)
-
-        def kernel(block: NDArray, out: NDArray) -> None:
-            out[:, 0] = _ciede2000(block[:, :3], block[:, 3:])
-
-        return pixel_bands(pairs, kernel, np.float64, 1).reshape(a.shape[:-1])
+        first, second = a.reshape(-1, 3), b.reshape(-1, 3)
+        n = first.shape[0]
+        out = np.empty(n)
+        work = np.empty((13, min(n, BAND_PIXELS)))
+        masks = np.empty((3, min(n, BAND_PIXELS)), bool)
+        for start in range(0, n, BAND_PIXELS):
+            band = slice(start, start + BAND_PIXELS)
+            _ciede2000_band(first[band], second[band], out[band], work, masks)
+        return out.reshape(a.shape[:-1])
     return _ciede2000(a, b)
 
 
@@ -544,3 +554,149 @@ def _ciede2000(a: NDArray, b: NDArray) -> NDArray:
     sh = 1 + 0.015 * cp_mean * t
     rt = -np.sin(np.radians(2 * d_theta)) * rc
     return np.sqrt((dl / sl) ** 2 + (dc / sc) ** 2 + (dhh / sh) ** 2 + rt * (dc / sc) * (dhh / sh))
+
+
+_POW25_7 = 25.0**7
+#: np.radians and np.degrees are these multiplications (the same values, checked), in
+#: NumPy's faster multiply loop.
+_RADIANS = np.pi / 180
+_DEGREES = 180 / np.pi
+
+
+def _ciede2000_band(
+    lab1: NDArray, lab2: NDArray, out: NDArray, work: NDArray, masks: NDArray
+) -> None:
+    """`_ciede2000` of two (n, 3) float64 blocks into `out`, on reused planes.
+
+    The same operations on the same operands as `_ciede2000`, so the same roundings
+    (checked bit for bit), computed in place: ``work`` holds 13 float64 planes and
+    ``masks`` 3 boolean planes of at least n elements. Repeated subexpressions
+    (C^7, C1' C2', (L - 50)^2, dC / S_C, dH / S_H) are computed once; halving is a
+    multiplication by 0.5, and degrees <-> radians a multiplication (the same values).
+    """
+    n = out.shape[0]
+    l1, a1, b1, l2, a2, b2, c1, c2, h1, h2, p, q, r = work[:, :n]
+    zero, m1, m2 = masks[:, :n]
+    for j, plane in enumerate((l1, a1, b1)):
+        np.copyto(plane, lab1[:, j])
+    for j, plane in enumerate((l2, a2, b2)):
+        np.copyto(plane, lab2[:, j])
+    # 1 + G of the mean chroma rescales a*: a1, a2 become a1', a2'
+    np.hypot(a1, b1, p)
+    np.hypot(a2, b2, q)
+    np.add(p, q, p)
+    np.multiply(p, 0.5, p)
+    np.power(p, 7.0, q)
+    np.add(q, _POW25_7, r)
+    np.divide(q, r, q)
+    np.sqrt(q, q)
+    np.subtract(1, q, q)
+    np.multiply(0.5, q, q)
+    np.add(1, q, q)
+    np.multiply(q, a1, a1)
+    np.multiply(q, a2, a2)
+    np.hypot(a1, b1, c1)  # C1', C2'
+    np.hypot(a2, b2, c2)
+    for h, a_, b_ in ((h1, a1, b1), (h2, a2, b2)):  # hue angles h1', h2' in [0, 360)
+        np.arctan2(b_, a_, h)
+        np.multiply(h, _DEGREES, h)
+        np.less(h, 0, m1)
+        np.multiply(360.0, m1, p)
+        np.add(h, p, h)
+    np.subtract(l2, l1, a1)  # dL'
+    np.subtract(c2, c1, a2)  # dC'
+    np.multiply(c1, c2, b1)  # C1' C2'
+    np.equal(b1, 0, zero)
+    np.subtract(h2, h1, p)  # dh'
+    np.greater(p, 180, m1)
+    np.less(p, -180, m2)
+    np.multiply(360.0, m1, q)
+    np.subtract(p, q, p)
+    np.multiply(360.0, m2, q)
+    np.add(p, q, p)
+    np.copyto(p, 0.0, where=zero)
+    np.multiply(p, 0.5, p)  # dH' = 2 sqrt(C1' C2') sin(dh' / 2), into b1
+    np.multiply(p, _RADIANS, p)
+    np.sin(p, p)
+    np.sqrt(b1, b1)
+    np.multiply(2, b1, b1)
+    np.multiply(b1, p, b1)
+    np.add(l1, l2, l1)  # mean L' (l1), mean C' (l2), hue sum (q)
+    np.multiply(l1, 0.5, l1)
+    np.add(c1, c2, l2)
+    np.multiply(l2, 0.5, l2)
+    np.add(h1, h2, q)
+    np.subtract(h1, h2, p)  # the seam term, then the mean hue (h1)
+    np.abs(p, p)
+    np.less_equal(p, 180, m1)
+    np.logical_not(m1, m1)
+    np.greater_equal(q, 360, m2)
+    np.multiply(2.0, m2, p)
+    np.subtract(1.0, p, p)
+    np.multiply(m1, p, p)
+    np.multiply(q, 0.5, h1)
+    np.multiply(180.0, p, p)
+    np.add(h1, p, h1)
+    np.copyto(h1, q, where=zero)
+    np.subtract(h1, 30, p)  # T (h2)
+    np.multiply(p, _RADIANS, p)
+    np.cos(p, p)
+    np.multiply(0.17, p, p)
+    np.subtract(1, p, h2)
+    np.multiply(2, h1, p)
+    np.multiply(p, _RADIANS, p)
+    np.cos(p, p)
+    np.multiply(0.24, p, p)
+    np.add(h2, p, h2)
+    np.multiply(3, h1, p)
+    np.add(p, 6, p)
+    np.multiply(p, _RADIANS, p)
+    np.cos(p, p)
+    np.multiply(0.32, p, p)
+    np.add(h2, p, h2)
+    np.multiply(4, h1, p)
+    np.subtract(p, 63, p)
+    np.multiply(p, _RADIANS, p)
+    np.cos(p, p)
+    np.multiply(0.20, p, p)
+    np.subtract(h2, p, h2)
+    np.subtract(h1, 275, p)  # d theta (p)
+    np.divide(p, 25, p)
+    np.square(p, p)
+    np.negative(p, p)
+    np.exp(p, p)
+    np.multiply(30, p, p)
+    np.power(l2, 7.0, q)  # R_C (q)
+    np.add(q, _POW25_7, r)
+    np.divide(q, r, q)
+    np.sqrt(q, q)
+    np.multiply(2, q, q)
+    np.subtract(l1, 50, l1)  # S_L (l1)
+    np.square(l1, l1)
+    np.add(20, l1, r)
+    np.sqrt(r, r)
+    np.multiply(0.015, l1, l1)
+    np.divide(l1, r, l1)
+    np.add(1, l1, l1)
+    np.multiply(0.045, l2, c1)  # S_C (c1), S_H (c2)
+    np.add(1, c1, c1)
+    np.multiply(0.015, l2, c2)
+    np.multiply(c2, h2, c2)
+    np.add(1, c2, c2)
+    np.multiply(2, p, p)  # R_T (p)
+    np.multiply(p, _RADIANS, p)
+    np.sin(p, p)
+    np.negative(p, p)
+    np.multiply(p, q, p)
+    np.divide(a1, l1, a1)  # the three ratios and the rotation term
+    np.divide(a2, c1, a2)
+    np.divide(b1, c2, b1)
+    np.square(a1, q)
+    np.square(a2, r)
+    np.add(q, r, q)
+    np.square(b1, r)
+    np.add(q, r, q)
+    np.multiply(p, a2, p)
+    np.multiply(p, b1, p)
+    np.add(q, p, q)
+    np.sqrt(q, out)

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from cvref._core.dtypes import is_integer
+from cvref._core.dtypes import dtype_max, is_integer
 from cvref._core.validate import check_choice
-from cvref.color._common import colour_image, pixel_bands, store, unit_scale
+from cvref.color._common import BAND_PIXELS, colour_image, pixel_bands, unit_scale
 
 __all__ = ["YCBCR_STANDARDS", "rgb_to_ycbcr", "ycbcr_to_rgb"]
 
@@ -44,6 +44,20 @@ def _levels(dtype: np.dtype, full_range: bool) -> tuple[float, float, float, flo
         return 0.0, top, (top + 1) / 2 if is_integer(dtype) else 0.5, top
     unit = 2.0 ** (8 * dtype.itemsize - 8) if is_integer(dtype) else 1 / 255
     return 16 * unit, 219 * unit, 128 * unit, 224 * unit
+
+
+def _workspace(img: NDArray) -> NDArray:
+    """Four float64 planes of one band, reused by every band of `img`."""
+    return np.empty((4, max(1, min(BAND_PIXELS, img.size // 3))))
+
+
+# The kernels below work on contiguous float64 planes of a band and combine the two
+# chroma planes in single (2, n) calls (a length-3 channel axis is slow in NumPy).
+# They keep every rounding of the plain formulas: the only operations left out are
+# exact identities (x * 1.0, x / 1.0, x - 0.0), and for integer results also x + 0.0
+# (it only turns -0.0 into +0.0, which rounds to the same integer). Checked bit for bit
+# against the per-plane formulas on all 2^24 uint8 triples, random uint16, and float32 /
+# float64 with out-of-range values, NaN and infinities, for every standard, range and order.
 
 
 def rgb_to_ycbcr(
@@ -91,24 +105,47 @@ def rgb_to_ycbcr(
     scale = unit_scale(img.dtype)
     y0, ys, c0, cs = _levels(img.dtype, full_range)
     check_choice(channel_order, "channel_order", ("rgb", "bgr"))
-
-    order = (0, 1, 2) if channel_order == "rgb" else (2, 1, 0)
+    jr, jb = (0, 2) if channel_order == "rgb" else (2, 0)
+    top = float(dtype_max(img.dtype)) if is_integer(img.dtype) else None
+    # Pb = (B - Y') / (2 (1 - Kb)), Pr = (R - Y') / (2 (1 - Kr)), in one call
+    halves = np.array([[2 * (1 - kb)], [2 * (1 - kr)]])
+    spans = np.array([[ys], [cs], [cs]])
+    work = _workspace(img)
 
     def kernel(block: NDArray, out: NDArray) -> None:
-        r, g, b = (np.divide(block[:, j], scale, dtype=np.float64) for j in order)
-        y = kr * r
-        g *= kg
-        y += g
-        np.multiply(b, kb, out=g)
-        y += g
-        b -= y  # Pb = (B - Y') / (2 (1 - Kb)), Pr likewise
-        b /= 2 * (1 - kb)
-        r -= y
-        r /= 2 * (1 - kr)
-        for i, (plane, offset, span) in enumerate(((y, y0, ys), (b, c0, cs), (r, c0, cs))):
-            plane *= span
-            plane += offset
-            store(out, i, plane)
+        planes = work[:, : block.shape[0]]
+        y, b, r, g = planes
+        chroma = planes[1:3]
+        np.copyto(b, block[:, jb])
+        np.copyto(r, block[:, jr])
+        np.copyto(g, block[:, 1])
+        if top is not None:
+            np.divide(planes[1:], scale, planes[1:])
+        np.multiply(r, kr, y)  # Y' = (Kr R + Kg G) + Kb B
+        np.multiply(g, kg, g)
+        np.add(y, g, y)
+        np.multiply(b, kb, g)
+        np.add(y, g, y)
+        np.subtract(chroma, y, chroma)
+        np.divide(chroma, halves, chroma)
+        if top is None:
+            if ys != 1.0 or cs != 1.0:
+                np.multiply(planes[:3], spans, planes[:3])
+            np.add(y, y0, out[:, 0])  # cast to the output dtype on the way
+            np.add(b, c0, out[:, 1])
+            np.add(r, c0, out[:, 2])
+            return
+        np.multiply(planes[:3], spans, planes[:3])
+        if y0 != 0.0:
+            np.add(y, y0, y)
+        np.add(chroma, c0, chroma)
+        np.rint(planes[:3], planes[:3])
+        # Y' needs no clipping: Kr R + Kg G + Kb B of values in [0, 1] stays within a few
+        # ulp of [0, 1], and so y0 + ys Y' of [0, max]. The chroma reaches max + 1/2.
+        np.clip(chroma, 0.0, top, chroma)
+        out[:, 0] = y
+        out[:, 1] = b
+        out[:, 2] = r
 
     return pixel_bands(img, kernel, img.dtype)
 
@@ -141,27 +178,38 @@ def ycbcr_to_rgb(
     y0, ys, c0, cs = _levels(img.dtype, full_range)
     scale = unit_scale(img.dtype)
     check_choice(channel_order, "channel_order", ("rgb", "bgr"))
+    jr, jb = (0, 2) if channel_order == "rgb" else (2, 0)
+    top = float(dtype_max(img.dtype)) if is_integer(img.dtype) else None
+    halves = np.array([[2 * (1 - kb)], [2 * (1 - kr)]])
+    spans = np.array([[ys], [cs], [cs]])
+    work = _workspace(img)
 
     def kernel(block: NDArray, out: NDArray) -> None:
-        y, pb, pr = (block[:, i].astype(np.float64) for i in range(3))
-        y -= y0
-        y /= ys
-        pb -= c0
-        pb /= cs
-        pr -= c0
-        pr /= cs
-        r = 2 * (1 - kr) * pr
-        r += y
-        b = 2 * (1 - kb) * pb
-        b += y
-        g = kr * r  # G = (Y' - Kr R - Kb B) / Kg
-        np.subtract(y, g, out=g)
-        pb = kb * b
-        g -= pb
-        g /= kg
-        for i, plane in enumerate((r, g, b) if channel_order == "rgb" else (b, g, r)):
-            plane *= scale
-            store(out, i, plane)
+        planes = work[:, : block.shape[0]]
+        y, b, r, g = planes  # b and r hold Pb and Pr first
+        chroma = planes[1:3]
+        for i in range(3):
+            np.copyto(planes[i], block[:, i])
+        if y0 != 0.0:
+            np.subtract(y, y0, y)
+        np.subtract(chroma, c0, chroma)
+        if ys != 1.0 or cs != 1.0:
+            np.divide(planes[:3], spans, planes[:3])
+        np.multiply(chroma, halves, chroma)  # B = 2 (1 - Kb) Pb + Y', R likewise
+        np.add(chroma, y, chroma)
+        np.multiply(r, kr, g)  # G = (Y' - Kr R - Kb B) / Kg
+        np.subtract(y, g, g)
+        np.multiply(b, kb, y)
+        np.subtract(g, y, g)
+        np.divide(g, kg, g)
+        rgb = planes[1:]
+        if top is not None:
+            np.multiply(rgb, scale, rgb)
+            np.rint(rgb, rgb)
+            np.clip(rgb, 0.0, top, rgb)
+        out[:, jr] = r
+        out[:, 1] = g
+        out[:, jb] = b
 
     return pixel_bands(img, kernel, img.dtype)
 

@@ -355,7 +355,7 @@ register(
         lambda a, b: _skimage_color().deltaE_ciede2000(a, b),
         _LAB_PAIRS,
         tier=Close(rtol=0, atol=1e-12),
-        reason="CIEDE2000 in both, different operation order: measured 1.3e-13",
+        reason="CIEDE2000 in both, different operation order: measured 2.1e-13 (thorough profile)",
         bench=Bench(
             lambda i: Case((i.reshape(-1, 3)[:100000], i.reshape(-1, 3)[::-1][:100000])),
             dtypes=("float64",),
