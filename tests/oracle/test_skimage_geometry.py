@@ -77,3 +77,53 @@ def test_rotate_resize_shape():
 def test_rescale_scales_the_channel_axis_without_channel_axis():
     img = np.zeros((100, 120, 3))
     assert ours.rescale(img, 0.5, anti_aliasing=False).shape == (50, 60, 2)
+
+
+@pytest.mark.parametrize("mode", ["symmetric", "reflect"])
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 7])
+def test_order0_folds_half_integers_like_scipy(mode, n):
+    # A 1-row image sampled at every half-integer (and its neighbouring floats) near
+    # both borders, folded once, twice and far out: scipy.ndimage folds the float
+    # coordinate with its own arithmetic before rounding half up.
+    img = (np.arange(n) * 10 + 5).astype(np.uint8)[None, :]
+    ties = np.concatenate([np.arange(-6 * n - 3, 7 * n + 3) + 0.5, [-4000.5, 4001.5]])
+    xs = np.concatenate([ties, np.nextafter(ties, -np.inf), np.nextafter(ties, np.inf)])
+    for x in xs:
+        m = np.array([[0.0, 0.0, x], [0.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+        want = transform.warp(img, m, order=0, mode=mode, output_shape=(1, 1))
+        got = ours.warp(img, m, order=0, mode=mode, output_shape=(1, 1))
+        assert got[0, 0] == want[0, 0], x
+
+
+@pytest.mark.parametrize("dtype", [np.bool_, np.uint8, np.int8, np.uint16, np.int32, np.float32])
+@pytest.mark.parametrize("cval", [-1.5, -0.7, 0.25, 0.49999999999999994, 2.5, 127.5, 300.0])
+@pytest.mark.parametrize("clip", [False, True])
+def test_order0_cval_cast_and_clip(dtype, cval, clip):
+    # integer outputs round cval half away from zero and saturate; clip=True clips
+    # order 0 too, widening to cval only when it lies within the output's range.
+    img = (np.arange(25).reshape(5, 5) % 7 + 10).astype(dtype)
+    m = np.array([[0.9, 0.3, -2.0], [-0.3, 0.9, 1.5], [0, 0, 1]])
+    for matrix in (m, np.array([[1.0, 0, 100], [0, 1, 0], [0, 0, 1]])):
+        want = transform.warp(img, matrix, order=0, cval=cval, clip=clip)
+        got = ours.warp(img, matrix, order=0, cval=cval, clip=clip)
+        assert got.dtype == want.dtype
+        np.testing.assert_array_equal(got, want)
+
+
+@pytest.mark.parametrize("mode", ["symmetric", "reflect"])
+def test_order0_huge_coordinates_give_cval(mode):
+    img = np.arange(1, 26, dtype=np.float64).reshape(5, 5)
+    m = np.array([[1e20, 0, 0], [0, 1, 0], [0, 0, 1]])
+    for clip in (False, True):
+        want = transform.warp(img, m, order=0, mode=mode, cval=-3, clip=clip)
+        np.testing.assert_array_equal(
+            ours.warp(img, m, order=0, mode=mode, cval=-3, clip=clip), want
+        )
+
+
+def test_clip_widens_to_cval_inside_the_output_range():
+    # Catmull-Rom undershoots below cval=0 without any pixel equal to it.
+    img = np.full((6, 6), 10.0)
+    m = np.array([[1.0, 0, -1.5], [0, 1, 0], [0, 0, 1]])
+    want = transform.warp(img, m, order=3, cval=0, clip=True)
+    np.testing.assert_array_equal(ours.warp(img, m, order=3, cval=0, clip=True), want)

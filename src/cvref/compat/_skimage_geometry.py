@@ -3,15 +3,19 @@ homography classes, with scikit-image 0.26's conventions.
 
 - Coordinates are (x, y) = (column, row), pixel centres at integers; the transform
   given to `warp` is the *inverse* map (output -> input).
-- order 0 rounds the source coordinate half up (``floor(c + 0.5)``); orders 1 and
+- order 0 (``scipy.ndimage.map_coordinates`` there) first folds the float64 source
+  coordinate into the image with scipy's own arithmetic, then rounds it half up
+  (``floor(c + 0.5)``); an integer image's `cval` rounds half away from zero and
+  saturates. Orders 1 and
   3 take the fast path of scikit-image: coordinates in the image's float type,
   bilinear with floor/ceil neighbours (the horizontal blends in that type, the
   vertical one in float64), order 3 Catmull-Rom (cubic convolution, a = -0.5).
 - Modes: 'constant' (cval), 'edge', 'symmetric' (``dcba|abcd``), 'reflect'
   (``dcb|abcd``), 'wrap'.
 - Images other than float32/float64 become float64 in [0, 1] for order > 0 unless
-  `preserve_range`; `clip` clips to the input's range (widened to include `cval`
-  when ``mode='constant'``).
+  `preserve_range`; `clip` clips to the input's range, order 0 included (widened
+  to include `cval` when ``mode='constant'`` and `cval` lies within the output's
+  range).
 - `resize` samples ``(d + 0.5) in / out - 0.5`` (the pixel-area convention of
   ``cv2.resize``) with order 0 or 1; its anti-aliasing Gaussian and the spline
   orders 2..5 (``scipy.ndimage``'s prefiltered B-splines) are not emulated and raise.
@@ -41,6 +45,7 @@ __all__ = [
 
 _MODES = ("constant", "edge", "symmetric", "reflect", "wrap")
 _BAND = 1 << 15
+_TWO63 = 2.0**63
 
 
 class ProjectiveTransform:
@@ -314,11 +319,14 @@ def _warp_plane(
                 xi = np.floor(_fold(xs, plane.shape[1], mode) + 0.5)
                 yi = np.floor(_fold(ys, plane.shape[0], mode) + 0.5)
             bad = ~(np.isfinite(xi) & np.isfinite(yi))
+            if mode in ("symmetric", "reflect"):  # scipy: |c| >= 2**63 gives cval
+                bad |= (np.abs(xs) >= _TWO63) | (np.abs(ys) >= _TWO63)
             xi = np.where(bad, -1, xi).astype(np.int64)
             yi = np.where(bad, -1, yi).astype(np.int64)
-            v = _fetch(plane, yi, xi, mode, cval, plane.dtype.type)
+            c0 = _cval_as(cval, plane.dtype)
+            v = _fetch(plane, yi, xi, mode, c0, plane.dtype.type)
             if mode != "constant":
-                v = np.where(bad, plane.dtype.type(cval), v)
+                v = np.where(bad, c0, v)
             out[rows] = v
             continue
         xs, ys = _coords(matrix, rows, cols, ftype)
@@ -359,20 +367,42 @@ def _warp_plane(
 
 def _fold(c: NDArray, n: int, mode: str) -> NDArray:
     """``scipy.ndimage``'s order-0 boundary rule: the coordinate itself is mapped
-    into the image before it is rounded (so -1.5 'symmetric' becomes 0.5)."""
+    into the image before it is rounded half up (so -1.5 'symmetric' becomes 0.5).
+
+    'symmetric' and 'reflect' reproduce scipy's float64 arithmetic step by step
+    (measured bit-exact, ties and their neighbouring floats included): a negative
+    coordinate is first brought above ``-P`` by adding a whole number of periods
+    ``P`` (``2n`` for 'symmetric', ``2n - 2`` for 'reflect'), then reflected
+    (``-c - 1``, resp. ``-c``) or shifted by one period; a coordinate ``>= n`` loses
+    whole periods and, if still ``>= n``, is reflected (``P - c - 1``, resp.
+    ``P - c``). The 'reflect' rules are asymmetric: ``-(n - 0.5)`` folds onto
+    ``n - 1.5`` (rounds to ``n - 1``) but ``n - 0.5`` is kept and rounds to ``n``,
+    which the index rule of `_index` maps to ``n - 2``.
+    """
     if mode == "constant":
         return c
     if mode == "edge":
         return np.clip(c, 0, n - 1)
     if mode == "wrap":
         return np.mod(c + 0.5, n) - 0.5
-    if mode == "symmetric":
-        u = np.mod(c + 0.5, 2 * n)
-        return np.where(u > n, 2 * n - u, u) - 0.5
-    if n == 1:
+    if mode == "reflect" and n == 1:
         return np.zeros_like(c)
-    u = np.mod(c, 2 * n - 2)
-    return np.where(u > n - 1, 2 * n - 2 - u, u)
+    sym = mode == "symmetric"
+    period = float(2 * n if sym else 2 * n - 2)
+    with np.errstate(invalid="ignore", over="ignore"):
+        outside = ~((c >= 0) & (c < n))
+        if not outside.any():
+            return c
+        v = c[outside]
+        v = np.where(v < -period, v + period * np.trunc(-v / period), v)
+        flip = -v - 1 if sym else -v
+        v = np.where(v < 0, np.where(v < (-n if sym else 1 - n), v + period, flip), v)
+        big = v >= n
+        v = np.where(big, v - period * np.trunc(v / period), v)
+        back = period - v - 1 if sym else period - v
+        c = c.copy()
+        c[outside] = np.where(big & (v >= n), back, v)
+    return c
 
 
 def _slow_coords(matrix: NDArray, rows: NDArray, cols: NDArray) -> tuple[NDArray, NDArray]:
@@ -395,10 +425,35 @@ def _matrix_of(inverse_map: Any) -> NDArray:
 
 
 def _clip(out: NDArray, image: NDArray, mode: str, cval: float) -> NDArray:
+    """Clip to the input's range; with 'constant' the range is widened to `cval`
+    when `cval` lies outside it but inside ``[out.min(), out.max()]`` (it need not
+    occur exactly: a Catmull-Rom undershoot across it counts, a rounded integer cval
+    above it counts too). Integer and bool outputs (order 0) are clipped to these
+    float bounds and cast back, truncating (127.5 -> 127)."""
     lo, hi = float(np.min(image)), float(np.max(image))
-    if mode == "constant" and not lo <= cval <= hi and np.any(out == cval):
+    out_lo, out_hi = np.min(out), np.max(out)
+    if mode == "constant" and not lo <= cval <= hi and out_lo <= cval <= out_hi:
         lo, hi = min(lo, cval), max(hi, cval)
-    return np.clip(out, lo, hi, out=out)
+    if lo <= out_lo and out_hi <= hi:
+        return out  # nothing to clip
+    if out.dtype.kind == "f":
+        return np.clip(out, lo, hi, out=out)
+    return np.clip(out, lo, hi).astype(out.dtype)
+
+
+def _cval_as(cval: float, dtype: np.dtype) -> np.generic:
+    """`cval` in an order-0 output's dtype as scipy.ndimage stores it (measured):
+    integers round half away from zero in float arithmetic (``trunc(cval + 0.5)``,
+    so 0.49999999999999994 gives 1) and saturate; bool takes the low byte of
+    ``trunc(cval)`` as a 32-bit integer (out of range: 0), so 0.7 and 256 are False."""
+    if dtype.kind == "b":
+        t = math.trunc(cval)
+        return np.bool_((t if -(2**31) <= t < 2**31 else 0) & 0xFF != 0)
+    if dtype.kind in "iu":
+        info = np.iinfo(dtype)
+        r = math.trunc(cval + 0.5) if cval >= 0 else math.trunc(cval - 0.5)
+        return dtype.type(min(max(r, int(info.min)), int(info.max)))
+    return dtype.type(cval)
 
 
 def warp(
@@ -429,9 +484,12 @@ def warp(
         (0 for bool images).
     mode : {'constant', 'edge', 'symmetric', 'reflect', 'wrap'}
     cval : float
-        Value outside the image for 'constant'.
+        Value outside the image for 'constant' (and for source coordinates of
+        magnitude >= 2**63 with order 0, 'symmetric' and 'reflect'); integer images
+        (order 0) get it rounded half away from zero and saturated.
     clip : bool
-        Clip to the input's range.
+        Clip to the input's range (order 0 too), widened to `cval` for 'constant'
+        when `cval` lies within the output's range.
     preserve_range : bool
         Keep integer images' values instead of scaling to [0, 1].
 
@@ -458,7 +516,7 @@ def warp(
     out = outs[0] if work.ndim == 2 else np.stack(outs, axis=-1)
     if order and work.dtype == np.float32:
         out = out.astype(np.float32)
-    if clip and order:
+    if clip:
         out = _clip(out, work, mode, cval)
     return out
 

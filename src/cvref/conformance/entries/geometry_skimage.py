@@ -16,7 +16,7 @@ import numpy as np
 from hypothesis import strategies as st
 
 from cvref.conformance._registry import Bench, Case, Entry, register
-from cvref.conformance._tiers import Close, Lsb
+from cvref.conformance._tiers import Close
 from cvref.conformance.strategies import images
 
 SK = "cvref.compat.skimage."
@@ -138,15 +138,6 @@ _CLOSE_REASON = (
     "max |d| about 3e-7 of the [0, 1] range"
 )
 
-_ORDER0_REASON = (
-    "order 0 is exact in the interior and with the constant, edge and wrap modes; with "
-    "'symmetric' and 'reflect' a source coordinate that folds onto a half-integer next to "
-    "the border can round to the neighbouring pixel (scipy.ndimage's order-0 boundary rule "
-    "is not fully reproduced), a whole-pixel difference. Measured over thorough runs: 0.1% "
-    "(warp) and 0.015% (rotate) of values"
-)
-
-
 register(
     Entry(
         "warp",
@@ -155,8 +146,6 @@ register(
         "skimage.transform.warp",
         lambda: _warp_cases((0,)),
         compat="warp",
-        tier=Lsb(65535, 0.003),
-        reason=_ORDER0_REASON,
         bench=Bench(
             lambda i: Case(
                 (i, np.array([[0.95, -0.3, 160.0], [0.3, 0.95, -280.0], [0.0, 0.0, 1.0]])),
@@ -205,8 +194,6 @@ register(
         "skimage.transform.rotate",
         lambda: _rotate_cases((0,)),
         compat="rotate",
-        tier=Lsb(65535, 0.003),
-        reason=_ORDER0_REASON,
     ),
     Entry(
         "rotate",
