@@ -75,7 +75,39 @@ def test_outlier_masks_identical_to_cv2(fn, kind, method):
         assert np.array_equal(k1, k2), (name, method, trial)
         assert k1.dtype == np.uint8
         assert k1.shape == (100, 1)
-        assert np.abs(_apply(m1, _GRID) - _apply(m2, _GRID)).max() < 1e-4  # measured 1.3e-5
+        assert np.abs(_apply(m1, _GRID) - _apply(m2, _GRID)).max() < 3e-5  # measured 9.5e-6
+
+
+@pytest.mark.parametrize("name", ["estimateAffine2D", "estimateAffinePartial2D"])
+@pytest.mark.parametrize("iters", [1, 2, 3])
+def test_affine_refine_iters_replay_cv2_steps(name, iters):
+    # 1 step of OpenCV's LevMarq stops ~7e-4 px short of the least-squares fit; the
+    # replay matches it to OpenCV's own finite-difference noise (measured 7.9e-6 px)
+    kind = "affine" if name == "estimateAffine2D" else "similarity"
+    for trial in range(20):
+        p, q = scene(kind, 10 + 3 * trial, ("noisy", "outliers")[trial % 2], 300 + trial)
+        p, q = p.astype(np.float32), q.astype(np.float32)
+        m1, k1 = getattr(ocv, name)(p, q, refineIters=iters)
+        m2, k2 = getattr(cv2, name)(p, q, refineIters=iters)
+        assert np.array_equal(k1, k2), (name, trial)
+        assert np.abs(_apply(m1, _GRID) - _apply(m2, _GRID)).max() < 3e-5, (name, trial)
+
+
+def test_homography_refinement_replays_cv2_steps_on_few_points():
+    # 6-9 points, sigma 2 px: OpenCV's 10 LevMarq iterations end short of the optimum;
+    # the replay follows them (p90 3.6e-5 px; the converged fit was 4.1e-4 px)
+    d = []
+    for trial in range(40):
+        p, q = scene("homography", 6 + trial % 4, "exact", 500 + trial)
+        q = q + np.random.default_rng(trial).normal(0, 2.0, q.shape)
+        p, q = p.astype(np.float32), q.astype(np.float32)
+        for method in (0, ocv.RANSAC):
+            h1, k1 = ocv.findHomography(p, q, method, 10.0)
+            h2, k2 = cv2.findHomography(p, q, method, 10.0)
+            assert np.array_equal(k1, k2), (trial, method)
+            d.append(np.abs(_apply(h1, _GRID) - _apply(h2, _GRID)).max())
+    assert np.median(d) < 3e-5
+    assert np.percentile(d, 90) < 1e-4
 
 
 def test_degenerate_input_cv2_conventions():

@@ -17,17 +17,34 @@ Reproduces OpenCV's classic robust framework (spec ``estimation-camera.md`` §3-
 - minimal solvers: 3-point Cramer affine, 2-point similarity, the homography DLT with
   per-axis mean-absolute-deviation normalisation and the eigenvector of ``L^T L``.
 
-Refinement: OpenCV runs 10 Levenberg-Marquardt iterations (``refineIters`` for the
-affine estimators) on the inliers. These problems are linear for the affine models,
-so the refined model is the least-squares fit on the inliers, computed here in
-closed form; for homographies the LM is run here to convergence (the minimiser of
-the forward reprojection error). OpenCV stops short of that optimum (its float64 cost
-is the higher one in every case measured; grid positions over the image up to 1.2e-4 px
-apart at the corners for N >= 10, about 1e-5 px at the points), which is not reproduced:
-a 1-ulp float32 change of the input already moves either model by 5e-5 to 9e-5 px there.
-``refineIters = 1`` (OpenCV stops 3e-3 px short of the optimum) is the one setting not
-reproduced. estimateAffine2D returns the pre-refinement mask; findHomography (5.x)
-recomputes the mask on all points with the final matrix (method 0 too).
+Refinement (OpenCV's LevMarq, replayed; black-box probes, see
+``docs/oracle-notes/opencv-levmarq.md``): on the inliers, starting from the RANSAC/LMEDS
+model (affine; probed with ``refineIters = 0, 1``) or from the DLT of the inliers (H,
+all 9 entries, h33 not fixed), on the forward reprojection residuals:
+
+- step ``v = -(J^T J + lam diag(J^T J))^-1 J^T r`` with ``lam = 1e-4`` at the start
+  (refineIters = 1 matches to the noise floor below; the closed-form least squares is
+  7e-4 px typical, 7e-3 px at most away there); after an accepted step (the cost lower)
+  ``lam * max(1/3, 1 - (2 rho - 1)^3)`` (Nielsen; ``lam / 3`` for the ``rho > 0.94`` of
+  nearly every step seen, closer to OpenCV than ``lam / 3`` in the one case with
+  ``rho ~ 0.87``), ``lam * 2, 4, 8...`` after a rejected one (not probed);
+- geodesic acceleration: ``a = -(J^T J + lam D)^-1 J^T c`` with ``c`` half the second
+  directional derivative of ``r`` along ``v``, and the step ``v + a / 2`` (a quarter of
+  Transtrum's correction: OpenCV's finite difference with step 1e-4 gives this weight on
+  the affine models, where its only content is rounding noise, fitted to 1e-3). The
+  derivative is analytic here: OpenCV's difference amplifies rounding by 1e8, so its
+  models carry ~1e-7 relative noise (up to ~1e-5 px typical, at the grid corners)
+  that no replay without its exact rounding reproduces. The acceleration is dropped
+  when ``2 |a| > 0.75 |v|`` (never reached here; OpenCV's test and ratio not probed);
+- stop after an accepted step lowering the cost by less than 1e-6 relative (1e-6 fits
+  best; 3e-7 or 3e-6 raise the 90th percentile 1.1-5x), or after 10 iterations
+  (``refineIters``), rejected ones counted; then ``H /= h33``.
+
+Remaining differences (findHomography; grid positions over the image): median 7e-6 px,
+up to 1e-4 to 8e-4 px with 8-12 points, where OpenCV stops one step before the replay
+(a last, tiny step it does not take; its finite-difference noise, deciding the
+acceleration test, is the likely cause). estimateAffine2D returns the pre-refinement mask;
+findHomography (5.x) recomputes the mask on all points with the final matrix (method 0 too).
 
 Not emulated (an error instead): RHO and the USAC methods, ``UsacParams``.
 """
@@ -43,7 +60,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.errors import ShapeError
 from cvref._core.validate import check_array, check_real
-from cvref.estimation._homography import normal_matrix, refine
+from cvref.estimation._homography import normal_matrix
 
 __all__ = [
     "LMEDS",
@@ -63,6 +80,8 @@ _FLT_EPSILON = float(np.finfo(np.float32).eps)
 _DBL_EPSILON = float(np.finfo(np.float64).eps)
 _DBL_MIN = float(np.finfo(np.float64).tiny)
 _MASK64 = (1 << 64) - 1
+_REL_ENERGY = 1e-6  # LevMarq stops after an accepted step lowering the cost by less
+_GEO_RATIO = 0.75  # geodesic acceleration kept while 2 |a| <= this * |v| (not probed)
 
 
 class _MWC:
@@ -798,25 +817,117 @@ def _robust_args(method: int, confidence: float, max_iters: int) -> tuple[float,
 # --------------------------------------------------------------------------- affine
 
 
-def _affine_ls(p: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
-    mp, mq = p.mean(axis=0), q.mean(axis=0)
-    lin = np.linalg.lstsq(p - mp, q - mq, rcond=None)[0].T
-    return np.hstack([lin, (mq - lin @ mp)[:, None]])
+# --------------------------------------------------------------------------- refinement
+
+_Evaluate = Callable[[NDArray[np.float64]], tuple[NDArray[np.float64], NDArray[np.float64]]]
+_Geodesic = Callable[[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]], NDArray]
 
 
-def _partial_ls(p: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
-    mp, mq = p.mean(axis=0), q.mean(axis=0)
-    pc, qc = p - mp, q - mq
-    n = float(np.sum(pc * pc))
-    a = float(np.sum(pc[:, 0] * qc[:, 0] + pc[:, 1] * qc[:, 1])) / n
-    b = float(np.sum(pc[:, 0] * qc[:, 1] - pc[:, 1] * qc[:, 0])) / n
-    r = np.array([[a, -b], [b, a]])
-    return np.hstack([r, (mq - r @ mp)[:, None]])
+def _levmarq(
+    x: NDArray[np.float64], evaluate: _Evaluate, iters: int, geodesic: _Geodesic | None = None
+) -> NDArray[np.float64]:
+    """OpenCV's ``LevMarq`` as probed through its callers (the module docstring has the facts).
+
+    `evaluate(x)` gives (residuals, Jacobian); `geodesic(x, v, J)` gives half the second
+    directional derivative of the residuals along the step `v` (None for linear models).
+    """
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        return _levmarq_loop(x, evaluate, iters, geodesic)
+
+
+def _levmarq_loop(
+    x: NDArray[np.float64], evaluate: _Evaluate, iters: int, geodesic: _Geodesic | None
+) -> NDArray[np.float64]:
+    r, jac = evaluate(x)
+    e = float(r @ r)
+    lam, up = 1e-4, 2.0
+    for _ in range(iters):
+        jtj = jac.T @ jac
+        a = jtj + lam * np.diag(np.diag(jtj))
+        try:
+            v = np.linalg.solve(a, -(jac.T @ r))
+        except np.linalg.LinAlgError:
+            break
+        dx = v
+        if geodesic is not None:
+            acc = np.linalg.solve(a, -(jac.T @ geodesic(x, v, jac)))
+            if 2 * np.linalg.norm(acc) <= _GEO_RATIO * np.linalg.norm(v):
+                dx = v + 0.5 * acc
+        rn, jn = evaluate(x + dx)
+        en = float(rn @ rn)
+        if en < e:  # False for NaN
+            lin = r + jac @ dx
+            pred = e - float(lin @ lin)
+            rho = min((e - en) / pred, 1.0) if pred > 0 else 1.0
+            small = e - en < _REL_ENERGY * e
+            x, r, jac, e = x + dx, rn, jn, en
+            lam, up = lam * max(1.0 / 3.0, 1.0 - (2.0 * rho - 1.0) ** 3), 2.0
+            if small:
+                break
+        else:
+            lam *= up
+            up *= 2.0
+    return x
+
+
+def _linear(design: NDArray[np.float64], y: NDArray[np.float64]) -> _Evaluate:
+    def evaluate(x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        return design @ x - y, design
+
+    return evaluate
+
+
+def _affine_refine(
+    m: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64], iters: int
+) -> NDArray[np.float64]:
+    n = p.shape[0]
+    design = np.zeros((2 * n, 6))
+    design[:n, 0:2] = design[n:, 3:5] = p
+    design[:n, 2] = design[n:, 5] = 1.0
+    x = _levmarq(m.reshape(-1).astype(np.float64), _linear(design, q.T.reshape(-1)), iters)
+    return x.reshape(2, 3)
+
+
+def _partial_refine(
+    m: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64], iters: int
+) -> NDArray[np.float64]:
+    n = p.shape[0]
+    design = np.zeros((2 * n, 4))  # x = (a, b, tx, ty), M = [[a, -b, tx], [b, a, ty]]
+    design[:n, 0], design[:n, 1], design[:n, 2] = p[:, 0], -p[:, 1], 1.0
+    design[n:, 0], design[n:, 1], design[n:, 3] = p[:, 1], p[:, 0], 1.0
+    x0 = np.array([m[0, 0], m[1, 0], m[0, 2], m[1, 2]], dtype=np.float64)
+    a, b, tx, ty = _levmarq(x0, _linear(design, q.T.reshape(-1)), iters)
+    return np.array([[a, -b, tx], [b, a, ty]])
+
+
+def _homography_refine(
+    h: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """The 9 entries of H against the forward reprojection error, 10 iterations at most."""
+    px, py = p[:, 0], p[:, 1]
+    n = px.shape[0]
+
+    def evaluate(x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        iw = 1.0 / (x[6] * px + x[7] * py + x[8])  # (warnings off in _levmarq)
+        u, v = (x[0] * px + x[1] * py + x[2]) * iw, (x[3] * px + x[4] * py + x[5]) * iw
+        jac = np.zeros((2 * n, 9))
+        jac[:n, 0], jac[:n, 1], jac[:n, 2] = px * iw, py * iw, iw
+        jac[n:, 3:6] = jac[:n, 0:3]
+        jac[:n, 6:9] = jac[:n, 0:3] * -u[:, None]
+        jac[n:, 6:9] = jac[:n, 0:3] * -v[:, None]
+        return np.concatenate([u - q[:, 0], v - q[:, 1]]), jac
+
+    def geodesic(x: NDArray, step: NDArray, jac: NDArray) -> NDArray:
+        # d2u/dt2 = -2 (dw / w) du/dt along the step; half of it, as OpenCV's difference gives
+        ratio = (step[6] * px + step[7] * py + step[8]) / (x[6] * px + x[7] * py + x[8])
+        return -np.tile(ratio, 2) * (jac @ step)
+
+    return _levmarq(h.reshape(-1).astype(np.float64), evaluate, 10, geodesic).reshape(3, 3)
 
 
 def _estimate_affine(
     model: _Model,
-    fit: Callable[[NDArray, NDArray], NDArray],
+    fit: Callable[[NDArray, NDArray, NDArray, int], NDArray],
     from_: ArrayLike,
     to: ArrayLike,
     method: int,
@@ -843,8 +954,7 @@ def _estimate_affine(
     if m is None:
         return None, _mask(mask)
     if refine_iters > 0 and n > model.m:
-        sel = mask
-        m = fit(p[sel].astype(np.float64), q[sel].astype(np.float64))
+        m = fit(m, p[mask].astype(np.float64), q[mask].astype(np.float64), refine_iters)
     return m, _mask(mask)
 
 
@@ -871,8 +981,8 @@ def estimateAffine2D(
         Inlier when the squared float32 reprojection error is <= its square (0 is used
         literally). LMEDS ignores it.
     maxIters, confidence, refineIters : int, float, int
-        OpenCV's defaults 2000, 0.99, 10; ``refineIters > 0`` gives the least-squares
-        fit on the inliers.
+        OpenCV's defaults 2000, 0.99, 10; ``refineIters > 0`` Levenberg-Marquardt steps
+        on the inliers (2 reach the least-squares fit to ~1e-6 px).
 
     Returns
     -------
@@ -889,7 +999,7 @@ def estimateAffine2D(
     """
     return _estimate_affine(
         _AFFINE,
-        _affine_ls,
+        _affine_refine,
         from_,
         to,
         method,
@@ -930,7 +1040,7 @@ def estimateAffinePartial2D(
     """
     return _estimate_affine(
         _PARTIAL,
-        _partial_ls,
+        _partial_refine,
         from_,
         to,
         method,
@@ -1009,7 +1119,7 @@ def findHomography(
             h2 = _homography_kernel(sp, sq)
             h = h if h2 is None else h2
         if abs(h[2, 2]) > _FLT_EPSILON:
-            h, _ = refine(h, sp.astype(np.float64), sq.astype(np.float64), max_iters=50)
+            h = _homography_refine(h, sp.astype(np.float64), sq.astype(np.float64))
         h = _unit_h33(h)
         with np.errstate(invalid="ignore"):
             inl = _homography_error(h, p, q) <= _F32(thr * thr)

@@ -106,8 +106,11 @@ def _model_and_mask(fn: Any, *args: Any, **kwargs: Any) -> tuple[np.ndarray, np.
 _MASK_REASON = (
     "the inlier mask must be identical (a differing label differs by 1); the model is "
     "compared by the positions it gives a 5x5 grid over the 640x480 image. OpenCV refines "
-    "with {what}; cvref computes the converged optimum on the same float32 points, "
-    "measured {size} px apart at most over the thorough profile"
+    "with {what}; cvref replays those Levenberg-Marquardt steps on the same float32 points "
+    "(lambda 1e-4 times diag(J^T J), divided by up to 3 per accepted step, stop below a "
+    "1e-6 relative cost decrease), but not the rounding noise of OpenCV's finite-difference "
+    "geodesic term (amplified 1e8-fold): measured {size} px apart at most over the thorough "
+    "profile"
 )
 
 register(
@@ -125,10 +128,10 @@ register(
         ),
         compat="estimateAffine2D",
         call=_model_and_mask,
-        tier=Close(atol=3e-5),
+        tier=Close(atol=2e-5),
         reason=_MASK_REASON.format(
             what="10 Levenberg-Marquardt iterations (a linear least-squares problem)",
-            size="1.8e-5",
+            size="9.9e-6 (1.1e-5 in 1500 further cases)",
         ),
     ),
     Entry(
@@ -145,10 +148,10 @@ register(
         ),
         compat="estimateAffinePartial2D",
         call=_model_and_mask,
-        tier=Close(atol=3e-5),
+        tier=Close(atol=2e-5),
         reason=_MASK_REASON.format(
             what="10 Levenberg-Marquardt iterations on 4 parameters (linear least squares)",
-            size="1.8e-5",
+            size="6.8e-6 (1.1e-5 in 1500 further cases)",
         ),
     ),
     Entry(
@@ -156,24 +159,22 @@ register(
         "opencv",
         CV + "findHomography",
         "cv2.findHomography",
-        _scene_cases("homography", 20, ("exact", "noisy", "outliers"), (8, 4)),
+        _scene_cases("homography", 15, ("exact", "noisy", "outliers"), (8, 4)),
         compat="findHomography",
         call=_model_and_mask,
-        tier=Close(atol=2e-4),
+        tier=Close(atol=1e-4),
         reason=_MASK_REASON.format(
             what="at most 10 Levenberg-Marquardt iterations on the inliers' reprojection error",
-            size="1.1e-4 at the grid corners (N >= 20; cvref's float64 cost is the lower one in "
-            "every case inspected: OpenCV stops short of the optimum, and a 1-ulp float32 change "
-            "of the input already moves either model by 5e-5 to 9e-5 px there)",
+            size="2.9e-5 (N >= 15; 7.8e-5 in 2250 further cases with N = 15-100, where OpenCV "
+            "stops one tiny step before the replay)",
         )
         + ". A final mask of fewer than 8 points leaves the model out of the comparison (a fit "
-        "to garbage: both libraries' matrices are meaningless and differ). N >= 20 here: with "
-        "10-12 points and 30% outliers 1-3 masks in 200 differ (the refinements, converged "
-        "here and not in OpenCV, end on different models whose masks are recomputed); with 5-8 "
-        "points OpenCV's 10 iterations stop far from the optimum "
-        "(grid positions up to 27 px apart at N = 5, 2e-3 px at N = 8; cvref's cost lower), and "
-        "LMEDS with N = 5 picks a different sample in 1 of 300 trials (its medians are float32 "
-        "rounding noise of exact 4-point fits)",
+        "to garbage: both libraries' matrices are meaningless and differ). N >= 15 here (no mask "
+        "differs in those 2250 cases): with 8-12 points grid positions differ by up to 7e-4 px "
+        "(OpenCV stopping a step early), and 0-4 LMEDS masks in 600 differ per N, each a "
+        "garbage fit whose recomputed mask keeps at most 1 point; LMEDS with 5-7 points can "
+        "also pick a different sample (1 in 600 at N = 7; its medians are float32 rounding "
+        "noise of exact 4-point fits)",
         bench=Bench(lambda _: Case((*_ransac_bench(), 8)), dtypes=("float32",), channels=(1,)),
     ),
     Entry(
@@ -188,10 +189,12 @@ register(
         tier=Close(atol=2e-4),
         reason=_MASK_REASON.format(
             what="at most 10 Levenberg-Marquardt iterations on all points (method 0)",
-            size="1.2e-4 at the grid corners (cvref's float64 cost the lower one in 40 of 40 "
-            "cases inspected)",
+            size="1.2e-4 at the grid corners, in one N = 10 case where OpenCV stops one step "
+            "(a 5e-10 relative cost decrease) before the replay, 2.7e-5 otherwise",
         )
-        + "; N >= 10 (see findHomography/opencv for fewer points)",
+        + "; N >= 10 (see findHomography/opencv for fewer points). Such early stops reach "
+        "8e-4 px in 1200 further cases with N = 10-12 (as with the converged fit before), "
+        "4.5e-5 px for N >= 15",
     ),
 )
 
