@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -12,7 +13,12 @@ from numpy.typing import ArrayLike, NDArray
 from cvref._core.errors import DegenerateInputError
 from cvref._core.validate import check_choice, check_real
 from cvref.estimation._common import check_pair, reprojection_residuals
-from cvref.estimation._homography import dlt, estimate_homography, scaled
+from cvref.estimation._homography import (
+    _NULLITY_RTOL,
+    dlt,
+    estimate_homography,
+    scaled,
+)
 from cvref.estimation._linear import _umeyama, estimate_affine, estimate_similarity
 from cvref.geometry import Transform
 
@@ -95,6 +101,152 @@ def _minimal(model: str) -> Callable[[NDArray, NDArray], NDArray | None]:
             return None
 
     return {"affine": affine, "homography": homography}.get(model, similarity)
+
+
+#: Minimal samples drawn and solved together (one batched solve and one (B, N)
+#: residual array instead of B small calls).
+_CHUNK = 64
+
+
+def _samples(gen: np.random.Generator, n: int, m: int, count: int) -> NDArray[np.intp]:
+    """`count` minimal samples as (count, m) indices: m distinct points each, uniform.
+
+    Rows of ``gen.integers(0, n, (count, m))`` with a repeated index are drawn again
+    (rejection keeps every ordered m-tuple of distinct indices equally likely); the
+    same generator state gives the same samples on every platform.
+    """
+    out = gen.integers(0, n, (count, m))
+    while True:
+        srt = np.sort(out, axis=1)
+        bad = np.flatnonzero((srt[:, 1:] == srt[:, :-1]).any(axis=1))
+        if not bad.size:
+            return out.astype(np.intp)
+        out[bad] = gen.integers(0, n, (bad.size, m))
+
+
+def _cross_ok_batch(pts: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """`_cross_ok` of each sample of (B, k, 2) points, vectorised (the same arithmetic)."""
+    ok = np.ones(pts.shape[0], bool)
+    k = pts.shape[1]
+    for i, j, t in itertools.combinations(range(k), 3):
+        a = pts[:, j] - pts[:, i]
+        b = pts[:, t] - pts[:, i]
+        cross = np.abs(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
+        ok &= cross > 1e-10 * np.hypot(a[:, 0], a[:, 1]) * np.hypot(b[:, 0], b[:, 1])
+    return ok
+
+
+def _normalise_batch(pts: NDArray[np.float64]) -> tuple[NDArray, NDArray, NDArray[np.bool_]]:
+    """Hartley normalisation of each (B, k, 2) sample: (T (B, 3, 3), points, defined)."""
+    c = pts.mean(axis=1)
+    d = pts - c[:, None]
+    mean_dist = np.hypot(d[..., 0], d[..., 1]).mean(axis=1)
+    ok = mean_dist > 0
+    s = math.sqrt(2.0) / np.where(ok, mean_dist, 1.0)
+    t = np.zeros((pts.shape[0], 3, 3))
+    t[:, 0, 0] = t[:, 1, 1] = s
+    t[:, :2, 2] = -s[:, None] * c
+    t[:, 2, 2] = 1.0
+    return t, d * s[:, None, None], ok
+
+
+def _homographies(p: NDArray[np.float64], q: NDArray[np.float64]) -> tuple[NDArray, NDArray]:
+    """The normalised DLT of each 4-point sample: (H (B, 3, 3) scaled, valid (B,))."""
+    ok = _cross_ok_batch(p) & _cross_ok_batch(q)
+    tp, pn, okp = _normalise_batch(p)
+    tq, qn, okq = _normalise_batch(q)
+    ok &= okp & okq
+    vals, vecs = np.linalg.eigh(_normal_matrices(pn, qn))
+    ok &= vals[:, 1] > _NULLITY_RTOL * vals[:, -1]
+    g = vecs[:, :, 0].reshape(-1, 3, 3)
+    tq[~ok] = np.eye(3)  # keeps the batched solve regular; those samples are dropped
+    h = np.linalg.solve(tq, g @ tp)
+    h[~ok] = np.eye(3)
+    # `scaled`, batched: divide by h33, or by the norm (largest entry positive) when h33 ~ 0
+    flat = h.reshape(-1, 9)
+    big = np.abs(flat).max(axis=1)
+    by_h33 = np.abs(flat[:, 8]) > 1e-12 * big
+    norm = np.linalg.norm(flat, axis=1)
+    lead = flat[np.arange(len(flat)), np.argmax(np.abs(flat), axis=1)]
+    div = np.where(by_h33, flat[:, 8], np.where(lead > 0, norm, -norm))
+    return (flat / div[:, None]).reshape(-1, 3, 3), ok
+
+
+def _normal_matrices(p: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.float64]:
+    """`normal_matrix` of each (B, k, 2) sample pair, as (B, 9, 9)."""
+    pp = np.concatenate([p, np.ones((*p.shape[:2], 1))], axis=2)
+    u, v = q[..., 0:1], q[..., 1:2]
+    cols = np.concatenate([pp, pp * u, pp * v, pp * (u * u + v * v)], axis=2)
+    g = pp.transpose(0, 2, 1) @ cols  # (B, 3, 12)
+    m = np.zeros((p.shape[0], 9, 9))
+    m[:, 0:3, 0:3] = m[:, 3:6, 3:6] = g[:, :, 0:3]
+    m[:, 0:3, 6:9] = -g[:, :, 3:6]
+    m[:, 3:6, 6:9] = -g[:, :, 6:9]
+    m[:, 6:9, 0:3] = m[:, 0:3, 6:9].transpose(0, 2, 1)
+    m[:, 6:9, 3:6] = m[:, 3:6, 6:9].transpose(0, 2, 1)
+    m[:, 6:9, 6:9] = g[:, :, 9:12]
+    return m
+
+
+def _affines(p: NDArray[np.float64], q: NDArray[np.float64]) -> tuple[NDArray, NDArray]:
+    """The affine map of each 3-point sample (the 3x3 system solved), and valid (B,)."""
+    ok = _cross_ok_batch(p)
+    a = np.ones((p.shape[0], 3, 3))
+    a[:, :, :2] = p
+    a[~ok] = np.eye(3)
+    m = np.zeros((p.shape[0], 3, 3))
+    m[:, :2] = np.linalg.solve(a, q).transpose(0, 2, 1)
+    m[:, 2, 2] = 1.0
+    return m, ok
+
+
+def _candidates(model: str, p: NDArray, q: NDArray) -> tuple[NDArray, NDArray[np.bool_]]:
+    """The minimal-sample models of (B, m, 2) samples: (B, 3, 3) matrices, valid (B,)."""
+    if model == "homography":
+        return _homographies(p, q)
+    if model == "affine":
+        return _affines(p, q)
+    solve = _minimal(model)
+    found = [solve(a, b) for a, b in zip(p, q, strict=True)]
+    ok = np.array([h is not None for h in found])
+    return np.stack([np.eye(3) if h is None else h for h in found]), ok
+
+
+def _residuals_batch(h: NDArray[np.float64], p: NDArray, q: NDArray) -> NDArray[np.float64]:
+    """`reprojection_residuals` of (B, 3, 3) models as (B, N), the same arithmetic."""
+    x, y = p[:, 0], p[:, 1]
+    m = h[:, :, :, None]
+    u = m[:, 0, 0] * x + m[:, 0, 1] * y + m[:, 0, 2]
+    v = m[:, 1, 0] * x + m[:, 1, 1] * y + m[:, 1, 2]
+    w = m[:, 2, 0] * x + m[:, 2, 1] * y + m[:, 2, 2]
+    far = w == 0
+    safe = np.where(far, 1.0, w)
+    out = np.hypot(u / safe - q[:, 0], v / safe - q[:, 1])
+    out[far] = np.inf
+    return out
+
+
+def _inlier_bounds(
+    h: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64], thr: float
+) -> NDArray[np.intp]:
+    """Upper bounds of the inlier counts of (B, 3, 3) models: points with
+    ``|u - x' w|^2 + |v - y' w|^2 <= thr^2 w^2 (1 + 1e-9)``, from one batched product.
+
+    The slack covers the rounding of this form against ``|M(p) - q| <= thr``, so a
+    model whose bound is below the best count cannot beat it; the others are scored
+    exactly with `reprojection_residuals`.
+    """
+    ph = np.concatenate([p.T, np.ones((1, p.shape[0]))])
+    uvw = h @ ph  # (B, 3, N)
+    u, v, w = uvw[:, 0], uvw[:, 1], uvw[:, 2]
+    du = u - q[:, 0] * w
+    dv = v - q[:, 1] * w
+    du *= du
+    dv *= dv
+    du += dv
+    w *= w
+    w *= thr * thr * (1 + 1e-9)
+    return np.count_nonzero(du <= w, axis=1)
 
 
 def _refit(model: str, p: NDArray, q: NDArray) -> NDArray:
@@ -219,7 +371,9 @@ def ransac(
 
     Notes
     -----
-    Samples are ``rng.choice(N, m, replace=False)``; samples with three collinear
+    Samples are m distinct indices drawn with ``rng.integers`` (rows with a repeat
+    drawn again), in chunks of 8, 8, 16, 32 and then 64 samples that are solved
+    together; the count adapts within a chunk. Samples with three collinear
     points (or repeated points for the 2-point models) are skipped but counted. A
     model replaces the best one when it has more inliers, or as many with a smaller
     sum of squared inlier residuals. ``cv2.findHomography`` / ``estimateAffine2D``
@@ -241,26 +395,32 @@ def ransac(
     thr = check_real(threshold, "threshold", nonnegative=True)
     gen = _generator(rng)
     n = p.shape[0]
-    solve = _minimal(model)
     best: NDArray | None = None
     best_in = np.zeros(n, bool)
     best_count, best_score = -1, math.inf
     needed, trials = max_iters, 0
     while trials < needed:
-        trials += 1
-        idx = gen.choice(n, m, replace=False)
-        h = solve(p[idx], q[idx])
-        if h is None:
-            continue
-        r = reprojection_residuals(h, p, q)
-        inl = r <= thr
-        count = int(np.count_nonzero(inl))
-        if count < best_count:
-            continue  # (the score decides ties only)
-        score = float(np.sum(r[inl] ** 2))
-        if count > best_count or score < best_score:
-            best, best_in, best_count, best_score = h, inl, count, score
-            needed = min(needed, max(trials, _trials_needed(conf, count / n, m, max_iters)))
+        # chunks of 8, 8, 16, 32, 64, 64, ...: few wasted samples once the count adapts
+        idx = _samples(gen, n, m, min(_CHUNK, max(8, trials), needed - trials))
+        hs, valid = _candidates(model, p[idx], q[idx])
+        good = np.flatnonzero(valid)
+        bounds = _inlier_bounds(hs[good], p, q, thr) if thr > 0 else None
+        for row, b in enumerate(good.tolist()):
+            if trials + b >= needed:
+                break
+            if bounds is not None and bounds[row] < best_count:
+                continue
+            r = reprojection_residuals(hs[b], p, q)
+            inl = r <= thr
+            count = int(np.count_nonzero(inl))
+            if count < best_count:
+                continue  # (the score decides ties only)
+            score = float(np.sum(r[inl] ** 2))
+            if count > best_count or score < best_score:
+                best, best_in, best_count, best_score = hs[b], inl, count, score
+                done = trials + b + 1
+                needed = min(needed, max(done, _trials_needed(conf, count / n, m, max_iters)))
+        trials = min(needed, trials + len(idx))
     if best is None:
         raise _no_model(model, n, trials)
     return _finish(model, p, q, best, best_in, thr, refine, trials)
@@ -324,18 +484,16 @@ def lmeds(
     p, q, m, conf = _setup(src, dst, model, confidence, max_iters)
     gen = _generator(rng)
     n = p.shape[0]
-    solve = _minimal(model)
     needed = min(max_iters, max(3, _trials_needed(conf, 0.5, m, max_iters)))
     best: NDArray | None = None
     best_med = math.inf
-    for _ in range(needed):
-        idx = gen.choice(n, m, replace=False)
-        h = solve(p[idx], q[idx])
-        if h is None:
-            continue
-        med = float(np.median(reprojection_residuals(h, p, q) ** 2))
-        if med < best_med:
-            best, best_med = h, med
+    for start in range(0, needed, _CHUNK):
+        idx = _samples(gen, n, m, min(_CHUNK, needed - start))
+        hs, valid = _candidates(model, p[idx], q[idx])
+        meds = np.median(_residuals_batch(hs[valid], p, q) ** 2, axis=1)
+        for h, med in zip(hs[valid], meds.tolist(), strict=True):
+            if med < best_med:
+                best, best_med = h, med
     if best is None:
         raise _no_model(model, n, needed)
     extra = 1 + 5 / (n - m) if n > m else 1.0

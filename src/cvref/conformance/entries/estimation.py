@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from cvref import estimation as core
 from cvref.conformance._registry import Bench, Case, Entry, register
-from cvref.conformance._tiers import Close, Lsb
+from cvref.conformance._tiers import Close, Exact, Lsb
 
 CV = "cvref.compat.opencv."
 SK = "cvref.compat.skimage."
@@ -233,7 +233,45 @@ def _f32_scene(kind: str, families: tuple[str, ...], dtype: Any = np.float32) ->
     return cases
 
 
+def _core_ransac(p: np.ndarray, q: np.ndarray, threshold: float = 3.0) -> np.ndarray:
+    """The inlier mask of core RANSAC (homography) as uint8."""
+    fit = core.ransac(p, q, "homography", threshold=threshold, rng=0)
+    return fit.inliers.astype(np.uint8)
+
+
+def _cv2_ransac(p: np.ndarray, q: np.ndarray, threshold: float = 3.0) -> np.ndarray:
+    return _cv2().findHomography(p, q, _cv2().RANSAC, threshold)[1].ravel()
+
+
 register(
+    Entry(
+        "ransac",
+        "opencv",
+        _core_ransac,
+        _cv2_ransac,
+        lambda: st.tuples(st.integers(50, 300), st.integers(0, 2**32 - 1)).map(
+            lambda t: Case(
+                tuple(a.astype(np.float32) for a in scene("homography", t[0], "outliers", t[1])),
+                label=f"N={t[0]}, 30% outliers",
+            )
+        ),
+        variant="opencv-homography",
+        tier=Exact(),
+        reason="inlier masks on the issue's scenes (N = 50..300, 30% outliers, noise): core "
+        "RANSAC (its own sampler, the float64 test |H p - q| <= 3, least-squares re-fits on "
+        "the inliers until they are stable) and cv2.findHomography(RANSAC) (fixed-seed "
+        "sampler, float32 errors, mask recomputed after 10 LevMarq steps) keep the same points "
+        "in 400 of 400 scenes. The models are not compared: cv2 fits the minimal model's "
+        "consensus set and then recomputes the mask, so its matrix is the fit of a slightly "
+        "different set (up to 1.2 px apart at the 640x480 grid corners at N = 50); the core's "
+        "is the least-squares fit of exactly its returned inliers",
+        bench=Bench(
+            lambda _: Case(_ransac_bench()),
+            dtypes=("float32",),
+            channels=(1,),
+            reference=lambda p, q: _cv2().findHomography(p, q, _cv2().RANSAC, 3.0),
+        ),
+    ),
     Entry(
         "estimate_homography",
         "opencv",
