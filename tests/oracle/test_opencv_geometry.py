@@ -80,20 +80,72 @@ def test_dst_is_filled_and_returned():
     assert np.array_equal(dst, img)
 
 
-@pytest.mark.parametrize(("dtype", "channels"), [("float64", 1), ("float64", 3), ("uint8", 2)])
-def test_cubic_reference_routine_measured(dtype, channels):
-    """2-channel and float64 INTER_CUBIC run OpenCV's scalar reference routine, whose
-    float evaluation order is not reproduced: pinned at the measured size."""
-    rng = np.random.default_rng(3)
+_REF_CASES = [("float64", 1), ("float64", 2), ("float64", 3), ("float64", 4)]
+_REF_CASES += [("float32", 2), ("uint8", 2), ("uint16", 2)]
+
+
+def _ref_source(dtype, channels, rng, shape):
     if dtype == "float64":
-        img = rng.uniform(0, 255, (25, 31, channels) if channels > 1 else (25, 31))
-    else:
-        img = _source(dtype, channels, rng, (25, 31))
-    m = cv2.getRotationMatrix2D((15.0, 12.0), 31.0, 0.9)
-    want = _no_ipp(cv2.warpAffine, img, m, (37, 21), flags=cv2.INTER_CUBIC)
-    got = cvc.warpAffine(img, m, (37, 21), flags=cvc.INTER_CUBIC, ipp=False)
-    d = np.abs(got.astype(np.float64) - want)
-    assert d.max() <= (4e-5 if dtype == "float64" else 1)
+        full = (*shape, channels) if channels > 1 else shape
+        return rng.uniform(-300, 300, full)
+    return _source(dtype, channels, rng, shape)
+
+
+@pytest.mark.parametrize(("dtype", "channels"), _REF_CASES)
+@pytest.mark.parametrize("border", [0, 1, 2, 3, 4, 5])
+def test_cubic_reference_routine_exact(dtype, channels, border):
+    """2-channel and float64 INTER_CUBIC run OpenCV's scalar reference routine: float32
+    weights, per-row FMA chains whose first fusion depends on (dtype, channels, border,
+    channel, row) for windows that leave the image, float64 work for float64."""
+    rng = np.random.default_rng(channels * 7 + border)
+    img = _ref_source(dtype, channels, rng, (13, 9))
+    m = cv2.getRotationMatrix2D((4.0, 6.0), 31.0, 0.9)
+    m[:, 2] += (1.7, -2.3)
+    dst = _ref_source(dtype, channels, rng, (21, 23))
+    kw = {"flags": cvc.INTER_CUBIC, "borderMode": border, "borderValue": (7.25, 8.5, 9.1, 10)}
+    for ours, theirs, mat in (
+        (cvc.warpAffine, cv2.warpAffine, m),
+        (cvc.warpPerspective, cv2.warpPerspective, np.vstack([m, [2e-3, -3e-3, 1.0]])),
+    ):
+        want = _no_ipp(theirs, img, mat, (23, 21), dst=dst.copy(), **kw)
+        got = ours(img, mat, (23, 21), dst=dst.copy(), ipp=False, **kw)
+        assert np.array_equal(got, want), ours.__name__
+    mx = rng.uniform(-5, 14, (21, 23)).astype(np.float32)
+    my = rng.uniform(-5, 18, (21, 23)).astype(np.float32)
+    kw = {"borderMode": border, "borderValue": (7.25, 8.5, 9.1, 10)}
+    want = cv2.remap(img, mx, my, cv2.INTER_CUBIC, dst=dst.copy(), **kw)
+    got = cvc.remap(img, mx, my, cvc.INTER_CUBIC, dst=dst.copy(), **kw)
+    assert np.array_equal(got, want), "remap"
+
+
+@pytest.mark.parametrize("border", [2, 3, 4])
+def test_cubic_reference_routine_uint8_row_order(border):
+    """uint8 2-channel, REFLECT / WRAP / REFLECT_101, a window leaving the image: rows 0
+    and 1 fuse p1 w1 (not p0 w0) first. A crafted pixel whose sum lands within a float32
+    ulp of 69.5 tells the orders apart (random data almost never does)."""
+    row = {cvc.BORDER_REFLECT: 2, cvc.BORDER_WRAP: 9, cvc.BORDER_REFLECT_101: 3}[border]
+    img = np.zeros((12, 12, 2), np.uint8)  # window rows -4..-1: `row` is the second
+    img[row, 3, 1], img[row, 4, 1] = 175, 137
+    mx = np.array([[4.1455364]], np.float32)
+    my = np.array([[-2.5]], np.float32)
+    want = cv2.remap(img, mx, my, cv2.INTER_CUBIC, borderMode=border)
+    got = cvc.remap(img, mx, my, cvc.INTER_CUBIC, borderMode=border)
+    assert np.array_equal(got, want)
+
+
+@pytest.mark.parametrize("dtype", ["uint8", "uint16"])
+def test_cubic_reference_routine_nan_coordinates_saturate(dtype):
+    """Integer 2-channel cubic: a NaN map position gives the type's maximum (measured),
+    except BORDER_CONSTANT (border value) and BORDER_TRANSPARENT (untouched)."""
+    img = np.full((9, 11, 2), 100, dtype)
+    mx = np.array([[np.nan, 5, np.nan]], np.float32)
+    my = np.array([[5, np.nan, np.nan]], np.float32)
+    for border in range(6):
+        dst = np.full((1, 3, 2), 7, dtype)
+        kw = {"borderMode": border, "borderValue": (3, 4)}
+        want = cv2.remap(img, mx, my, cv2.INTER_CUBIC, dst=dst.copy(), **kw)
+        got = cvc.remap(img, mx, my, cvc.INTER_CUBIC, dst=dst.copy(), **kw)
+        assert np.array_equal(got, want), border
 
 
 def test_remap_fixed_maps_equal_float_maps_on_the_legacy_path():

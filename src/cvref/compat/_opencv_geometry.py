@@ -12,7 +12,12 @@ behavioural spec ``spec/geometry-warps.md`` and measurements of the installed wh
   its own.
 - INTER_CUBIC (any depth, 1 to 4 channels): OpenCV 5's table-free kernel, float32
   Keys weights with ``A = -0.75`` and FMA accumulation; a batch of 8 pixels whose
-  4x4 windows all lie outside the image gets the exact border value.
+  4x4 windows all lie outside the image gets the exact border value. 2-channel images
+  and float64 run the scalar reference routine instead (`_cubic_ref`): the same
+  unquantised float32 fractions, float32 weights grouped differently, per-row FMA
+  chains (float64 work for float64) whose first fusion depends, for windows that leave
+  the image, on the depth, channel count, border, channel and row (a measured table),
+  and the outside-window rule applied pixel by pixel.
 - Everything else (2 or more than 4 channels, float64, INTER_LANCZOS4, fixed-point
   maps): the legacy fixed-point path, coordinates in 1/32 pixel (nearest: 1/1024,
   half up) and interpolation tables (15-bit integers for uint8).
@@ -36,7 +41,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.errors import ShapeError
-from cvref._core.fma import fma32
+from cvref._core.fma import fma32, fma64
 from cvref._core.validate import check_array, check_image, check_real
 
 __all__ = [
@@ -502,38 +507,118 @@ def _cubic_band(
     return _bicubic(taps, sx, sy, old, dtype, batch.reshape(-1))
 
 
+#: INTER_CUBIC scalar reference routine, windows not inside the image:
+#: (dtype, channels, border) -> (channels, window rows) whose row sum starts with
+#: ``fma(p1, w1, p0 w0)`` instead of ``fma(p0, w0, p1 w1)``. Measured on the 5.1 wheel
+#: (the compiled variants of the routine contract differently); never for uint16 and
+#: float32, nor for windows inside the image.
+_REF_P0_FIRST: dict[tuple[str, int, int], tuple[tuple[int, ...], tuple[int, ...]]] = {
+    **{("uint8", 2, m): ((0, 1), (0, 1)) for m in (BORDER_REFLECT, BORDER_WRAP, BORDER_REFLECT101)},
+    **{("float64", 1, m): ((0,), (0, 1)) for m in (BORDER_REFLECT, BORDER_WRAP, BORDER_REFLECT101)},
+    **{
+        ("float64", c, m): ((0,), (0, 1, 2, 3))
+        for c in (2, 3, 4)
+        for m in (BORDER_CONSTANT, BORDER_TRANSPARENT)
+    },
+    ("float64", 2, BORDER_REPLICATE): ((1,), (0, 1, 2, 3)),
+    ("float64", 3, BORDER_REPLICATE): ((1,), (0, 1, 2, 3)),
+    ("float64", 4, BORDER_REPLICATE): ((1, 2, 3), (0, 1, 2, 3)),
+}
+
+
+def _cubic_ref_weights(t: NDArray) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    """Keys weights of the scalar reference routine for float32 fractions `t`.
+
+    float32 throughout (also for float64 images): ``w0 = (A t)((1 - t)^2)``,
+    ``w3 = (A t^2)(1 - t)``, ``w1 = fma(t^2, fma(A + 2, t, -(A + 3)), 1)``,
+    ``w2 = ((1 - w0) - w1) - w3``.
+    """
+    one = _F32(1)
+    om = (one - t).astype(_F32)
+    t2 = (t * t).astype(_F32)
+    w0 = ((_CUBIC_A * t).astype(_F32) * (om * om).astype(_F32)).astype(_F32)
+    w3 = ((_CUBIC_A * t2).astype(_F32) * om).astype(_F32)
+    w1 = fma32(t2, fma32(_CUBIC_A + 2, t, -(_CUBIC_A + 3)), one)
+    w2 = (((one - w0).astype(_F32) - w1).astype(_F32) - w3).astype(_F32)
+    return w0, w1, w2, w3
+
+
 def _cubic_ref(
     taps: _Taps, sx: NDArray, sy: NDArray, old: NDArray | None, dtype: np.dtype
 ) -> tuple[NDArray, NDArray | None]:
-    """The scalar reference routine (2 channels, float64): float32 or float64 maths."""
+    """INTER_CUBIC by OpenCV's scalar reference routine (2 channels, float64).
+
+    Values (n, C) and the written mask (None: all) for float32 source coordinates.
+
+    Notes
+    -----
+    Black-box facts measured on cv2 5.1.0 (IPP off; impulse images, images that are
+    zero but for one or two taps, border-value images, random float64/float32 data
+    and crafted uint8 sums within an ulp of a rounding tie), bit-exact for warpAffine,
+    warpPerspective and remap (float, fixed-point and relative maps):
+
+    - coordinates as for the vector kernel, clamped to ``[-max(W, 16), 2 max(W, 16)]``;
+      ``ix = floor(sx)`` and the fraction ``t = f32(sx - ix)`` is used as is (no 1/32
+      quantisation);
+    - float32 weights for every depth (`_cubic_ref_weights`: ``w0 = (A t)(1 - t)^2``,
+      ``w3 = (A t^2)(1 - t)``, unlike the vector kernel's ``A (t (1 - t)^2)``),
+      widened to float64 for float64 images;
+    - work type float64 for float64 images (taps, border value and destination values
+      of TRANSPARENT unrounded), float32 otherwise;
+    - rows first: ``s = fma(p3, w3, fma(p2, w2, fma(p0, w0, p1 w1)))`` (GCC's
+      contraction of ``p0 w0 + p1 w1 + p2 w2 + p3 w3``), then ``acc = fma(s, wy_r,
+      acc)`` top to bottom from 0; columns first, 2-D weights and unfused sums miss
+      on 18-90 % of float pixels;
+    - for windows not inside ``[0, W) x [0, H)`` some rows start with
+      ``fma(p1, w1, p0 w0)`` instead (`_REF_P0_FIRST`: uint8 2-channel and float64
+      1-channel under REFLECT/WRAP/REFLECT_101 rows 0-1, float64 2-4 channels channel 0
+      under CONSTANT/TRANSPARENT and channel 1 (1-3 for 4 channels) under REPLICATE;
+      every other case, uint16 and float32 always, as above);
+    - CONSTANT / TRANSPARENT: a window wholly outside the image, where a window ending
+      at column or row -1 still counts as inside, gives the exact border value or
+      leaves the destination (pixel by pixel); others sum border values and
+      destination values per tap;
+    - integer depths: a NaN coordinate (NaN sum) stores the type's maximum.
+
+    Not reproduced: the sign and payload of NaN results (the float64 FMA is emulated).
+    """
     work = np.float64 if dtype == np.float64 else _F32
+    fma = fma64 if work is np.float64 else fma32
     lim_x, lim_y = max(taps.w, 16), max(taps.h, 16)
     with np.errstate(invalid="ignore"):
         sx = np.clip(sx, -lim_x, 2 * lim_x).astype(_F32)
         sy = np.clip(sy, -lim_y, 2 * lim_y).astype(_F32)
     ix, iy = _to_int(np.floor(sx)), _to_int(np.floor(sy))
-    a_ = work(_CUBIC_A)
-
-    def weights(t: NDArray) -> list[NDArray]:
-        t = t.astype(work)
-        om = work(1) - t
-        w0 = ((a_ * t) * om) * om
-        w3 = ((a_ * t) * t) * om
-        w1 = (t * t) * ((a_ + 2) * t - (a_ + 3)) + 1
-        w2 = ((work(1) - w0) - w1) - w3
-        return [w.astype(work) for w in (w0, w1, w2, w3)]
-
-    wx = weights(sx - ix.astype(_F32))
-    wy = weights(sy - iy.astype(_F32))
+    wx = [w.astype(work)[:, None] for w in _cubic_ref_weights((sx - ix.astype(_F32)).astype(_F32))]
+    wy = [w.astype(work)[:, None] for w in _cubic_ref_weights((sy - iy.astype(_F32)).astype(_F32))]
     oldw = None if old is None else old.astype(work)
     taps.work = work
-    taps.border = taps.border.astype(work)
+    taps.border = taps.raw_border.astype(work)  # not via the float32 copy
+    # windows that leave the image: some (dtype, channels, border, channel, row) start
+    # the row with p0 w0 instead (measured; another compiled variant)
+    swap: NDArray | None = None
+    swap_rows: tuple[int, ...] = ()
+    first = _REF_P0_FIRST.get((dtype.name, taps.c, taps.mode))
+    if first is not None:
+        inner = (ix >= 1) & (ix + 2 < taps.w) & (iy >= 1) & (iy + 2 < taps.h)
+        if not inner.all():
+            swap = ~inner[:, None] & np.isin(np.arange(taps.c), first[0])[None, :]
+            swap_rows = first[1]
     acc = np.zeros((sx.size, taps.c), work)
-    for r in range(4):
-        row = sum(taps.fetch(ix - 1 + k, iy - 1 + r, oldw) * wx[k][:, None] for k in range(4))
-        acc = acc + row * wy[r][:, None]
+    with np.errstate(invalid="ignore", over="ignore"):
+        for r in range(4):
+            p = [taps.fetch(ix - 1 + k, iy - 1 + r, oldw) for k in range(4)]
+            s = fma(p[0], wx[0], (p[1] * wx[1]).astype(work))
+            if swap is not None and r in swap_rows:
+                s = np.where(swap, fma(p[1], wx[1], (p[0] * wx[0]).astype(work)), s)
+            s = fma(p[3], wx[3], fma(p[2], wx[2], s))
+            acc = fma(s, wy[r], acc)
     out = _store(acc, dtype)
-    outside = (ix + 2 < 0) | (ix - 1 >= taps.w) | (iy + 2 < 0) | (iy - 1 >= taps.h)
+    if dtype.kind == "u":  # NaN coordinates: measured, the saturated maximum
+        out = np.where(np.isnan(acc), np.iinfo(dtype).max, out).astype(dtype)
+    # measured: a window ending at column (row) -1 still counts as inside, as in the
+    # vector kernel
+    outside = (ix + 3 < 0) | (ix - 1 >= taps.w) | (iy + 3 < 0) | (iy - 1 >= taps.h)
     if taps.mode == BORDER_CONSTANT:
         return np.where(outside[:, None], taps.border.astype(dtype), out), None
     if taps.mode == BORDER_TRANSPARENT:

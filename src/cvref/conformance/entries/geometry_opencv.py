@@ -203,6 +203,20 @@ def _bench_perspective(image: np.ndarray) -> Case:
     return Case((image, m, case.args[2]))
 
 
+def _cubic_ref_cases(kind: str) -> Any:
+    """INTER_CUBIC cases of OpenCV's scalar reference routine: 2 channels of every
+    depth and float64 with 1, 3 or 4 channels."""
+    all_depths = ("uint8", "uint16", "float32", "float64")
+    if kind == "remap":
+        maps = ("xy", "x and y", "relative", "fixed")
+        return remap_cases(dtypes=all_depths, channels=(2,), inters=(2,), maps=maps) | (
+            remap_cases(dtypes=("float64",), channels=(1, 3, 4), inters=(2,), maps=maps)
+        )
+    return warp_cases(kind, dtypes=all_depths, channels=(2,), inters=(2,)) | warp_cases(
+        kind, dtypes=("float64",), channels=(1, 3, 4), inters=(2,)
+    )
+
+
 _IPP_BORDERS = (0, 1)
 _REASON_IPP = (
     "OpenCV's default routes these cases to Intel IPP, whose arithmetic is not public; "
@@ -290,6 +304,36 @@ register(
             # not reproduced: INTER_CUBIC from a source with a side of 1 and BORDER_CONSTANT
             # writes the exact border value on some pixels where cvref sums it (1 ulp)
         ).filter(lambda c: not (c.args[3] & 7 == 2 and min(c.args[0].shape[:2]) == 1)),
+        compat="remap",
+        outputs=("dst",),
+    ),
+    Entry(
+        "warpAffine",
+        "opencv",
+        _no_ipp("warpAffine"),
+        "cv2.warpAffine",
+        lambda: _cubic_ref_cases("affine"),
+        variant="opencv-cubic-ref",
+        ipp=False,
+        outputs=("dst",),
+    ),
+    Entry(
+        "warpPerspective",
+        "opencv",
+        _no_ipp("warpPerspective"),
+        "cv2.warpPerspective",
+        lambda: _cubic_ref_cases("perspective"),
+        variant="opencv-cubic-ref",
+        ipp=False,
+        outputs=("dst",),
+    ),
+    Entry(
+        "remap",
+        "opencv",
+        CV + "remap",
+        "cv2.remap",
+        lambda: _cubic_ref_cases("remap"),
+        variant="opencv-cubic-ref",
         compat="remap",
         outputs=("dst",),
     ),
