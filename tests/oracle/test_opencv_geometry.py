@@ -148,6 +148,39 @@ def test_cubic_reference_routine_nan_coordinates_saturate(dtype):
         assert np.array_equal(got, want), border
 
 
+@pytest.mark.parametrize("border", range(6))
+@pytest.mark.parametrize(("dtype", "channels"), [("uint8", 1), ("uint16", 3), ("float32", 4)])
+def test_cubic_nan_map_positions_sample_like_minus_lim(dtype, channels, border):
+    # the vector kernel's min/max clamp turns a NaN position into -max(side, 16)
+    rng = np.random.default_rng(border)
+    img = _source(dtype, channels, rng)
+    mx = rng.uniform(-4, 33, (6, 9)).astype(np.float32)
+    my = rng.uniform(-4, 27, (6, 9)).astype(np.float32)
+    mx[rng.uniform(size=mx.shape) < 0.25] = np.nan
+    my[rng.uniform(size=my.shape) < 0.25] = np.nan
+    dst = _source(dtype, channels, rng, (6, 9))
+    kw = {"borderMode": border, "borderValue": (9, 8, 7, 6)}
+    if border == cv2.BORDER_TRANSPARENT:
+        kw["dst"] = dst
+    want = _no_ipp(cv2.remap, img, mx, my, cv2.INTER_CUBIC, **{**kw, "dst": dst.copy()})
+    got = cvc.remap(img, mx, my, cvc.INTER_CUBIC, **{**kw, "dst": dst.copy()})
+    np.testing.assert_array_equal(got, want)
+
+
+@pytest.mark.parametrize("border", [cv2.BORDER_CONSTANT, cv2.BORDER_TRANSPARENT])
+def test_single_channel_dst_may_carry_a_unit_channel_axis(border):
+    rng = np.random.default_rng(1)
+    img = rng.integers(0, 256, (10, 12, 1)).astype(np.uint8)
+    m = np.array([[1.1, 0.1, -2.0], [0.05, 0.9, 1.0]])
+    dst = np.full((3, 4, 1), 77, np.uint8)
+    want = _no_ipp(cv2.warpAffine, img, m, (4, 3), dst=dst.copy(), borderMode=border)
+    mine = dst.copy()
+    got = cvc.warpAffine(img, m, (4, 3), dst=mine, borderMode=border, ipp=False)
+    assert got is mine
+    assert got.shape == (3, 4, 1)
+    np.testing.assert_array_equal(got, want)
+
+
 def test_remap_fixed_maps_equal_float_maps_on_the_legacy_path():
     rng = np.random.default_rng(5)
     img = _source("uint8", 2, rng)

@@ -187,17 +187,24 @@ def _dsize(dsize: object, src: NDArray) -> tuple[int, int]:
 
 def _output(dst: Any, shape: tuple[int, int, int], dtype: np.dtype, flat: bool) -> NDArray:
     """The (H, W, C) buffer to write: `dst` itself when it matches, else zeros."""
-    want = shape[:2] if flat else shape
-    if isinstance(dst, np.ndarray) and dst.dtype == dtype and dst.shape == want:
+    if _matches(dst, shape, dtype, flat):
         return dst.reshape(shape)
     return np.zeros(shape, dtype)
 
 
+def _matches(dst: Any, shape: tuple[int, ...], dtype: np.dtype, flat: bool) -> bool:
+    """Whether `dst` is a usable destination: the output's shape and dtype, where a
+    single channel may come as (H, W) or (H, W, 1) (both are one-channel Mats)."""
+    if not isinstance(dst, np.ndarray) or dst.dtype != dtype:
+        return False
+    return dst.shape == tuple(shape) or (flat and dst.shape in (shape[:2], (*shape[:2], 1)))
+
+
 def _finish(out: NDArray, dst: Any, flat: bool) -> NDArray:
     result = out[..., 0] if flat else out
-    if isinstance(dst, np.ndarray) and dst.dtype == out.dtype and dst.shape == result.shape:
+    if _matches(dst, out.shape, out.dtype, flat):
         if not np.shares_memory(dst, result):
-            dst[...] = result
+            dst[...] = result.reshape(dst.shape)
         return dst
     return result
 
@@ -454,10 +461,7 @@ def _bicubic(
     batch_out: NDArray,
 ) -> tuple[NDArray, NDArray | None]:
     """Values (n, C) of INTER_CUBIC; `batch_out` marks pixels of all-outside batches."""
-    lim_x, lim_y = max(taps.w, 16), max(taps.h, 16)
-    with np.errstate(invalid="ignore"):
-        sx = np.clip(sx, _F32(-lim_x), _F32(2 * lim_x)).astype(_F32)
-        sy = np.clip(sy, _F32(-lim_y), _F32(2 * lim_y)).astype(_F32)
+    sx, sy = _cubic_clamp(taps, sx, sy)
     ix, iy = _to_int(np.floor(sx)), _to_int(np.floor(sy))
     wx = _cubic_weights((sx - ix.astype(_F32)).astype(_F32))
     wy = _cubic_weights((sy - iy.astype(_F32)).astype(_F32))
@@ -478,11 +482,18 @@ def _bicubic(
     return out, None
 
 
-def _cubic_window_outside(taps: _Taps, sx: NDArray, sy: NDArray) -> NDArray:
+def _cubic_clamp(taps: _Taps, sx: NDArray, sy: NDArray) -> tuple[NDArray, NDArray]:
+    """Coordinates clamped to [-lim, 2 lim] (lim = max(side, 16)) with the vector min/max,
+    which turn NaN into -lim (probed: a NaN map position samples like -lim under every
+    border, so CONSTANT gives the border value and TRANSPARENT leaves the pixel)."""
     lim_x, lim_y = max(taps.w, 16), max(taps.h, 16)
-    with np.errstate(invalid="ignore"):
-        cx = np.clip(sx, _F32(-lim_x), _F32(2 * lim_x))
-        cy = np.clip(sy, _F32(-lim_y), _F32(2 * lim_y))
+    cx = np.fmin(np.fmax(sx, _F32(-lim_x)), _F32(2 * lim_x)).astype(_F32)
+    cy = np.fmin(np.fmax(sy, _F32(-lim_y)), _F32(2 * lim_y)).astype(_F32)
+    return cx, cy
+
+
+def _cubic_window_outside(taps: _Taps, sx: NDArray, sy: NDArray) -> NDArray:
+    cx, cy = _cubic_clamp(taps, sx, sy)
     ix, iy = _to_int(np.floor(cx)), _to_int(np.floor(cy))
     # measured: a window ending at -1 still counts as inside
     return (ix + 3 < 0) | (ix - 1 >= taps.w) | (iy + 3 < 0) | (iy - 1 >= taps.h)
