@@ -132,6 +132,16 @@ def _srgb_encode(x: NDArray) -> NDArray[np.float64]:
     return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.abs(x) ** (1 / 2.4) - 0.055)
 
 
+def lab_f32(t: NDArray[np.float32]) -> NDArray[np.float32]:
+    """OpenCV's float32 Lab f: the float32-rounded cube root above (6/29)**3, the linear
+    piece ``t f32(841/108) + f32(16/116)`` (unfused) at and below it."""
+    return np.where(
+        t > _F32(_LAB_THRESHOLD),
+        np.cbrt(t.astype(np.float64)).astype(_F32),
+        t * _F32(_LAB_SLOPE) + _F32(16 / 116),
+    )
+
+
 @functools.cache
 def _lab_lut33() -> NDArray[np.int32]:
     """The (blue, green, red, channel) 33**3 x 3 table of the float32 sRGB -> Lab path."""
@@ -141,14 +151,7 @@ def _lab_lut33() -> NDArray[np.int32]:
     m = (_M / _WHITE[:, None]).astype(_F32)
     xyz = [(v[2] * m[i, 2] + v[1] * m[i, 1]) + v[0] * m[i, 0] for i in range(3)]
     threshold = _F32(_LAB_THRESHOLD)
-    f = [
-        np.where(
-            t > threshold,
-            np.cbrt(t.astype(np.float64)).astype(_F32),
-            t * _F32(_LAB_SLOPE) + _F32(16 / 116),
-        )
-        for t in xyz
-    ]
+    f = [lab_f32(t) for t in xyz]
     lightness = np.where(xyz[1] > threshold, _F32(116) * f[1] - _F32(16), _F32(_LAB_KAPPA) * xyz[1])
     a = _F32(500) * (f[0] - f[1])
     b = _F32(200) * (f[1] - f[2])

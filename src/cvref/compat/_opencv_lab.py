@@ -91,6 +91,7 @@ from cvref.compat._opencv_cie_tables import (
     _srgb_decode,
     _srgb_encode,
     _srgb_spline,
+    lab_f32,
 )
 
 __all__ = [
@@ -251,14 +252,7 @@ def _lab32_direct(img: NDArray, bgr: bool) -> NDArray[np.float32]:
         x0, x1, x2 = clipped[..., 0], clipped[..., 1], clipped[..., 2]
         xyz = [(x0 * m[i, 0] + x1 * m[i, 1]) + x2 * m[i, 2] for i in range(3)]
         threshold = _F32(_LAB_THRESHOLD)
-        f = [
-            np.where(
-                t > threshold,
-                np.cbrt(t.astype(np.float64)).astype(_F32),
-                t * _F32(_LAB_SLOPE) + _F32(16 / 116),
-            )
-            for t in xyz
-        ]
+        f = [lab_f32(t) for t in xyz]
         lightness = np.where(
             xyz[1] > threshold, _F32(116) * f[1] - _F32(16), _F32(_LAB_KAPPA) * xyz[1]
         )
