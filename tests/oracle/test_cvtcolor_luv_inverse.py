@@ -1,8 +1,7 @@
 """cvtColor's L*u*v* -> RGB codes (cvref.compat._opencv_luv_inverse) against OpenCV.
 
-float32: bit for bit (every width, out of gamut, NaN/inf). uint8: the integer tables and X
-are identified, OpenCV's fixed-point Z is not exactly; the tests pin the measured agreement
-on all 2^24 byte triples (99.41% / 99.59% of pixels, never more than one level off).
+float32: bit for bit (every width, out of gamut, NaN/inf). uint8: bit for bit on all 2^24
+byte triples (OpenCV's fixed-point tables, X and Z identified).
 """
 
 from __future__ import annotations
@@ -74,11 +73,7 @@ def test_dst_cn(dst_cn, dtype):
         return
     want = cv2.cvtColor(img, luv.COLOR_Luv2BGR, dstCn=dst_cn)
     got = luv.luv_inverse(img, luv.COLOR_Luv2BGR, dst_cn)
-    if dtype == np.float32:
-        assert _same(got, want)
-    else:
-        assert got.shape == want.shape
-        assert np.array_equal(got[..., 3:], want[..., 3:])
+    assert _same(got, want)
 
 
 # 32F: exact. Widths 1..1001 exercise the 8-pixel blocks and the W % 8 tail.
@@ -122,40 +117,26 @@ def test_float_roi_view():
         assert _same(luv.luv_inverse(view, code), cv2.cvtColor(view, code))
 
 
-# 8U: integer tables. Y (2**-14, by L8), up = RHE(144 (u + 13 L u'n)) (by L8, u8) and
-# vp = RHE(2**24 clip(0.25 / (v + 13 L v'n), +-0.25)) (by L8, v8); X = (Y ((up vp) >> 14)) >> 14
-# is OpenCV's (it fits the feasible X of 99.993% of the constrained pixels of a 2^18
-# sample); Z = (Y (((748795 L8 // 255 - up) vp) // (3 * 2**14) - 5 * 2**14)) >> 14, clipped
-# to [0, 32768], is close but not OpenCV's (748795 is fitted; OpenCV's constant term is not
-# identified). Measured on all 2^24 byte triples (OpenCV 5.1.0):
-#   Luv2RGB/BGR   99.4051% of pixels exact, channels R 99.9075 G 99.9817 B 99.5130%, max 1
-#   Luv2LRGB/LBGR 99.5946% of pixels exact, channels R 99.9191 G 99.9884 B 99.6858%, max 1
-@pytest.mark.parametrize(
-    ("code", "min_pixels", "min_channels", "max_diff", "max_far"),
-    [
-        (luv.COLOR_Luv2RGB, 0.99405, (0.99907, 0.99981, 0.99512), 1, 0),
-        (luv.COLOR_Luv2BGR, 0.99405, (0.99512, 0.99981, 0.99907), 1, 0),
-        (luv.COLOR_Luv2LRGB, 0.99594, (0.99919, 0.99988, 0.99685), 1, 0),
-        (luv.COLOR_Luv2LBGR, 0.99594, (0.99685, 0.99988, 0.99919), 1, 0),
-    ],
-)
-def test_uint8_every_triple(every_triple, code, min_pixels, min_channels, max_diff, max_far):
-    exact_pixels, far, worst = 0, 0, 0
-    exact_channels = np.zeros(3)
+# 8U: OpenCV's fixed point, bit for bit. Tables Y = RHE(2**14 Y) (by L8, double), up =
+# RHE(144 (u + 13 L u'n)) (by L8, u8) and vp = RHE(2**24 clip(0.25 / (v + 13 L v'n), +-0.25))
+# (by L8, v8), both in float32; X = (Y ((up vp) >> 14)) >> 14; Z computed 255 times too
+# large, zp = (15600 L8 16 vp - 85 up vp) >> 14, zm = (Y (zp - 5 255 2**14)) >> 14,
+# Z = (zm >> 8) + (zm >> 16); X and Z clipped to [0, 32768]. Exact on all 2^24 byte triples
+# for every code (OpenCV 5.1.0; the previous model with a fitted Z reached 99.41 / 99.59%).
+@pytest.mark.parametrize("code", CODES)
+def test_uint8_every_triple(every_triple, code):
     for start in range(0, every_triple.shape[0], CHUNK_ROWS):
         chunk = every_triple[start : start + CHUNK_ROWS]
         got, want = luv.luv_inverse(chunk, code), cv2.cvtColor(chunk, code)
         assert got.dtype == want.dtype == np.uint8
         assert got.shape == want.shape
-        d = np.abs(got.astype(np.int16) - want).max(axis=-1, initial=0)
-        exact_channels += (got == want).sum(axis=(0, 1))
-        exact_pixels += int((d == 0).sum())
-        far += int((d > 1).sum())
-        worst = max(worst, int(d.max()))
-    assert worst <= max_diff
-    assert far <= max_far, far
-    assert exact_pixels / 2**24 >= min_pixels, exact_pixels / 2**24
-    assert np.all(exact_channels / 2**24 >= min_channels), exact_channels / 2**24
+        bad = np.argwhere((got != want).any(axis=-1))
+        assert bad.size == 0, (
+            len(bad),
+            chunk[tuple(bad[0])],
+            got[tuple(bad[0])],
+            want[tuple(bad[0])],
+        )
 
 
 def test_uint8_white_black_and_width():
@@ -172,3 +153,12 @@ def test_uint8_white_black_and_width():
             luv.luv_inverse(part, luv.COLOR_Luv2RGB),
             luv.luv_inverse(row, luv.COLOR_Luv2RGB)[:, :width],
         )
+
+
+def test_uint8_roi_view_and_alpha():
+    """Column-sliced (non-contiguous) 8-bit views and dstCn=4, every code."""
+    img = np.random.default_rng(11).integers(0, 256, (5, 50, 3)).astype(np.uint8)
+    view = img[:, 3:44]
+    for code in CODES:
+        assert _same(luv.luv_inverse(view, code), cv2.cvtColor(view, code))
+        assert _same(luv.luv_inverse(view, code, 4), cv2.cvtColor(view, code, dstCn=4))

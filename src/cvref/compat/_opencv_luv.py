@@ -265,7 +265,7 @@ def cvt_luv(img: NDArray, code: int, *, dst_cn: int = 0) -> NDArray:
     Notes
     -----
     The forward codes are bit-exact (module docstring); the inverse codes are
-    `cvref.compat._opencv_luv_inverse.luv_inverse` (float32 exact, 8-bit not yet).
+    `cvref.compat._opencv_luv_inverse.luv_inverse` (bit-exact too, 8-bit and float32).
 
     Examples
     --------

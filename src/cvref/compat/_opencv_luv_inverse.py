@@ -22,23 +22,20 @@ from double. Rows are split into blocks of 8 pixels (columns ``j < 8 (W // 8)``)
   evaluate OpenCV's 1024-interval natural cubic spline of the encoding (the one the Lab
   inverse uses, `cvref.compat._opencv_cie_tables._srgb_spline`).
 
-**8U: not exact** (OpenCV's own fixed-point code; everything but Z identified). Bytes give
-L = 100 L8/255, u = 354 u8/255 - 134, v = 262 v8/255 - 140; integer tables built in double:
-``Yi = RHE(2**14 Y)`` by L8 (Y linear, ``L 27/24389``, at L <= 8), ``up = RHE(144 (u + 13 L
-u'n))`` by (L8, u8) (48 times the ``up`` above) and ``vp = RHE(2**24 vp)`` by (L8, v8). Then
-``X = (Yi ((up vp) >> 14)) >> 14`` (2**-14 units; flooring shifts); the model's
-``Z = (Yi (((748795 L8 // 255 - up) vp) // (3 2**14) - 5 2**14)) >> 14`` is close to but not
-OpenCV's. Measured at L8 = 255 (Yi = 2**14, so Z is the quotient itself): the ``156 L vp``
-term uses the rounded vp table and, per v8, OpenCV's Z follows ``floor(A - up vp / (3
-2**14))`` with a real A that sits 0 to 1.2 units below the model's (no rounding of the u term
-fits better), plus a residue of +-1 on 0.3% of the constrained pixels; the constant term is
-not identified. 748795 (the exact ``156 L`` is 748800 L8 / 255 in units of 1/48) is a fitted
-value that absorbs part of that offset. X clips to [0, 32767] and Z to [0, 32768], ``i =
-clip(DESC(C (X, Yi, Z), 14), 0, 4095)`` with ``C = RHE(4096 M^-1)``, ``DESC(x, n) = (x +
-2**(n-1)) >> n``; output table ``RHE(255 enc(i / 4096))`` (sRGB) or ``(255 i) >> 12``
-(linear, so white gives 254). On all 2^24 byte triples: 99.405% of pixels exact for
-Luv2RGB/BGR, 99.595% for Luv2LRGB/LBGR, never more than one level off; the rest is Z. No
-row-width dependence.
+**8U: exact** (OpenCV's own fixed-point code, bit for bit on all 2^24 byte triples, every
+code; no row-width dependence). Integer tables: ``Yi = RHE(2**14 Y)`` by L8 (built in double;
+Y linear, ``L 27/24389``, at L <= 8); ``up = RHE(144 (u + 13 L u'n))`` by (L8, u8) (48 times
+the ``up`` above) and ``vp = RHE(2**24 vp)`` by (L8, v8), both evaluated in float32 with
+``L = (L8 100) / 255``, ``u = (u8 354) / 255 - 134``, ``v = (v8 262) / 255 - 140`` and
+``f32(13 u'n)``, ``f32(13 v'n)`` (``up = RHE((u + L f32(13 u'n)) 144)``; double tables miss
+near-ties). Then, in 2**-14 units with flooring shifts, ``X = (Yi ((up vp) >> 14)) >> 14``
+and Z is computed 255 times too large, so that ``156 L = 15600 L8 / 255`` is an integer:
+``zp = (15600 L8 (16 vp) - 85 up vp) >> 14`` (85 = 255 / 3: the ``up`` table is 3 x 16
+times ``up``), ``zm = (Yi (zp - 5 255 2**14)) >> 14`` and ``Z = (zm >> 8) + (zm >> 16)``
+(``zm / 255`` approximated as ``zm 257 / 2**16``, two separate floors). X and Z clip to
+[0, 32768], ``i = clip(DESC(C (X, Yi, Z), 14), 0, 4095)`` with ``C = RHE(4096 M^-1)``,
+``DESC(x, n) = (x + 2**(n-1)) >> n``; output table ``RHE(255 enc(i / 4096))`` (sRGB) or
+``(255 i) >> 12`` (linear, so white gives 254).
 
 16U and float64 raise TypeError, as OpenCV does; ``dst_cn=4`` appends an opaque alpha.
 """
@@ -89,10 +86,7 @@ _WHITE_X, _WHITE_Z = 0.950456, 1.088754
 _DEN = _WHITE_X + 15 + 3 * _WHITE_Z
 _UN, _VN = 4 * _WHITE_X / _DEN, 9 / _DEN
 _KAPPA = 24389 / 27
-_X_MAX = 32767  # the 8-bit path saturates X at 2 - 2**-14 ...
-_Z_MAX = 32768  # ... and Z at 2 (measured at L8 = 255, where Yi = 2**14)
-#: 156 L in units of 1/48 is 748800 L8 / 255; 748795 fits OpenCV better (fitted, see notes)
-_Z_LIGHT = 748795
+_XZ_MAX = 32768  # the 8-bit path saturates X and Z at 2 (2**-14 units)
 
 
 def _up_vp(
@@ -138,36 +132,40 @@ def _luv8_tables() -> tuple[NDArray, ...]:
     """8-bit tables: Y (2**-14), up (1/48), vp (2**-24), matrix, sRGB and linear outputs.
 
     Y is indexed by L8, ``up`` by ``(L8, u8)``, ``vp`` by ``(L8, v8)``; C = RHE(4096 M^-1);
-    the output tables are indexed by the 12-bit linear value.
+    the output tables are indexed by the 12-bit linear value. Y is built in double, ``up``
+    and ``vp`` in float32 in OpenCV's order of operations (near-ties decide a few entries).
     """
     lightness = np.arange(256) * (100 / 255)
     y = np.where(lightness <= 8, lightness / _KAPPA, ((lightness + 16) / 116) ** 3)
-    u = np.arange(256) * (354 / 255) - 134
-    v = np.arange(256) * (262 / 255) - 140
-    up = np.rint(144 * (u[None, :] + (13 * _UN) * lightness[:, None]))
+    byte = np.arange(256, dtype=_F32)
+    light32 = (byte * _F32(100) / _F32(255))[:, None]
+    u = (byte * _F32(354) / _F32(255) - _F32(134))[None, :]
+    v = (byte * _F32(262) / _F32(255) - _F32(140))[None, :]
+    up = np.rint((u + light32 * _F32(13 * _UN)) * _F32(144))
     with np.errstate(divide="ignore"):
-        vp = np.clip(0.25 / (v[None, :] + (13 * _VN) * lightness[:, None]), -0.25, 0.25)
+        vp = np.clip(_F32(0.25) / (v + light32 * _F32(13 * _VN)), _F32(-0.25), _F32(0.25))
     index = np.arange(4096)
     srgb = np.rint(255 * _srgb_encode(index / 4096)).astype(np.uint8)
     linear = ((index * 255) >> 12).astype(np.uint8)
     coeffs = np.rint(4096 * _M_INV).astype(np.int64)
     y_tab = np.rint(y * 16384).astype(np.int64)
-    vp_tab = np.rint(vp * 2**24).astype(np.int64)
+    vp_tab = np.rint(vp * _F32(2**24)).astype(np.int64)
     return y_tab, up.astype(np.int64), vp_tab, coeffs, srgb, linear
 
 
 def _luv_to_rgb8(img: NDArray[np.uint8], srgb: bool) -> NDArray[np.uint8]:
-    """8-bit L*u*v* -> RGB (R, G, B order): integer X exact, Z approximate (module docstring)."""
+    """8-bit L*u*v* -> RGB (R, G, B order): OpenCV's fixed point (module docstring)."""
     y_tab, up_tab, vp_tab, c, srgb_tab, linear_tab = _luv8_tables()
-    l8, u8, v8 = (img[..., k].astype(np.intp) for k in range(3))
+    l8, u8, v8 = (img[..., k].astype(np.int64) for k in range(3))
     yi, up, vp = y_tab[l8], up_tab[l8, u8], vp_tab[l8, v8]
-    xi = (yi * ((up * vp) >> 14)) >> 14
-    # Z: (156 L - up) vp in the same units (156 L = 748800 L8 / 255 in units of 1/48),
-    # the 1/3 of the 48 = 3 * 16 by a flooring division; only approximately OpenCV's.
-    # 748795 rather than 748800 is a fitted constant, not an identified one (module docstring).
-    zq = ((l8 * _Z_LIGHT // 255 - up) * vp) // (3 << 14) - (5 << 14)
-    zi = (yi * zq) >> 14
-    xi, zi = np.clip(xi, 0, _X_MAX), np.clip(zi, 0, _Z_MAX)
+    xv = up * vp  # 3 up vp in units of 2**-28 (int64: |xv| < 2**39)
+    xi = (yi * (xv >> 14)) >> 14
+    # Z times 255: 156 L = 15600 L8 / 255, 85 = 255 / 3 (up is 3 x 16 times up), then
+    # zm / 255 as (zm >> 8) + (zm >> 16); every product stays below 2**49
+    zp = (l8 * 15600 * (vp << 4) - xv * 85) >> 14
+    zm = (yi * (zp - 5 * 255 * (1 << 14))) >> 14
+    zi = (zm >> 8) + (zm >> 16)
+    xi, zi = np.clip(xi, 0, _XZ_MAX), np.clip(zi, 0, _XZ_MAX)
     planes = [np.clip(_descale(xi * r[0] + yi * r[1] + zi * r[2], 14), 0, 4095) for r in c]
     return (srgb_tab if srgb else linear_tab)[np.stack(planes, -1)]
 
@@ -202,8 +200,8 @@ def luv_inverse(img: NDArray, code: int, dst_cn: int = 0) -> NDArray:
 
     Notes
     -----
-    float32 is bit-exact with OpenCV 5.1; uint8 is a model that agrees for 99.4-99.6% of
-    the byte triples and is never more than one level off (module docstring). Float rows
+    Both float32 and uint8 are bit-exact with OpenCV 5.1 (uint8 on all 2^24 byte
+    triples; module docstring). Float rows
     are split into 8-pixel blocks and a ``W % 8`` tail as OpenCV does, so the result of a
     float pixel depends on its column.
 

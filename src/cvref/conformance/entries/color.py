@@ -59,7 +59,8 @@ _CIE_EXACT: dict[int, tuple[tuple[int, ...], tuple[str, ...]]] = {
     **{c: ((3, 4), ("uint8", "float32")) for c in (50, 51, 76, 77)},  # Luv
     **{c: ((3,), ("float32",)) for c in (58, 59, 80, 81)},
 }
-# the Lab paths cvref does not reproduce bit for bit (entries opencv-lab-*)
+# paths with an entry of their own: float32 LRGB2Lab (opencv-lrgb32, close: OpenCV's
+# cv::cubeRoot in the row tail) and the 8-bit Luv inverse (opencv-luv8-inverse, exact)
 _CIE_APPROX: dict[str, dict[int, tuple[tuple[int, ...], tuple[str, ...]]]] = {
     "lrgb32": {c: ((3, 4), ("float32",)) for c in (74, 75)},
     "luv8-inverse": {c: ((3,), ("uint8",)) for c in (58, 59, 80, 81)},
@@ -191,13 +192,9 @@ register(
         "cv2.cvtColor",
         lambda: _cie_cases(_CIE_APPROX["luv8-inverse"]),
         variant="opencv-luv8-inverse",
-        tier=Lsb(1, 0.005),
-        reason="8-bit Luv -> RGB: OpenCV's integer Y table, its up (1/48) and vp (2^-24) "
-        "tables, its X, the clip (Z saturating at 2^15), the integer matrix and the output "
-        "tables are reproduced; its fixed-point Z is not (a constant term 0 to 1.2 units of "
-        "2^-14 below the formula's, irregular in v; cvref fits one constant). Measured on all "
-        "2^24 inputs: 99.41% of pixels exact (sRGB codes), 99.59% (linear), never more than "
-        "one level off",
+        reason="8-bit Luv -> RGB: OpenCV's fixed point (Y, float32 up and vp tables, X, Z "
+        "computed 255 times too large and divided as (z >> 8) + (z >> 16), clips, integer "
+        "matrix, output tables) reproduced; exact on all 2^24 inputs, every code",
     ),
     Entry(
         "rgb_to_gray",
