@@ -15,6 +15,13 @@ __all__ = ["RESIZE_METHODS", "resize"]
 
 RESIZE_METHODS = ("nearest", "nearest-exact", "bilinear", "area", "bicubic", "lanczos4")
 
+#: ufunc buffer size (elements) during the band loop. With numpy's default 8192, a
+#: (n, L) band times an (n, 1) column of row weights runs about 3x slower than a
+#: scalar multiply when L is below about half the buffer (measured with numpy 2.5:
+#: L = 1920..4096 slow, 4800 and up fast); a 1024 buffer keeps rows of 1920 values on
+#: the fast path. Elementwise ops only (no reductions): results unchanged.
+_BUFSIZE = 1024
+
 
 def _axis(
     n_src: int, n_dst: int, scale: float, method: str, a: float
@@ -174,54 +181,70 @@ def resize(
     chans = int(np.prod(img.shape[2:], dtype=np.int64))
     width = img.shape[1]
     step = max(1, sm.BAND_PIXELS // max(1, max(cols, width) * chans))
-    # Images as rows of width * chans values: destination column j reads the
-    # values ix[j] * chans + ch of a row, with the weight wx[j] for every channel ch.
+    # Images as rows of width * chans values, the band as (n, width, chans): destination
+    # column j takes the whole pixel ix[j] of a row, with the weight wx[j] for every
+    # channel. Per-tap indices and weights as contiguous vectors (np.take copies a
+    # strided index on every call); taps are in range, so mode="clip" (no bounds check).
     row_len = width * chans
     dst = out.reshape(rows, cols * chans)
-    ch = np.arange(chans)
-    cx = (ix[:, None, :] * chans + ch[None, :, None]).reshape(cols * chans, -1)
+    dst3 = out.reshape(rows, cols, chans)
+    ky = [np.ascontiguousarray(iy[:, k]) for k in range(iy.shape[1])]
+    kx = [np.ascontiguousarray(ix[:, k]) for k in range(ix.shape[1])]
+    wyk = [] if wy is None else [wy[:, k, None].copy() for k in range(wy.shape[1])]
     wxc = [] if wx is None else [np.repeat(wx[:, k], chans) for k in range(wx.shape[1])]
     flat_rows = img.reshape(img.shape[0], row_len) if img.flags.c_contiguous else None
 
-    def pick(index: NDArray[np.intp], into: NDArray) -> NDArray:
-        """Source rows `index` as (len(index), row_len) values (into `into`)."""
+    def pick(index: NDArray[np.intp], into: NDArray) -> None:
+        """Source rows `index` as (len(index), row_len) values into `into`."""
         if flat_rows is None:  # np.take would copy a non-contiguous image whole
             np.copyto(into, img[index].reshape(len(index), row_len))
-            return into
-        return np.take(flat_rows, index, axis=0, out=into)
+        else:
+            np.take(flat_rows, index, axis=0, out=into, mode="clip")
 
     info = np.iinfo(img.dtype) if img.dtype.kind in "ui" else None
     convex = method in ("bilinear", "area")  # non-negative weights summing to 1
-    buf = sm.Scratch()
-    for r0 in range(0, rows, step):
-        r1 = min(rows, r0 + step)
-        n = r1 - r0
-        if wy is None or wx is None:  # nearest
-            picked = pick(iy[r0:r1, 0], buf.get("rows", n * row_len, img.dtype).reshape(n, -1))
-            np.take(picked, cx[:, 0], axis=1, out=dst[r0:r1])
-            continue
-        ky, wyb = iy[r0:r1], wy[r0:r1]
-        band = buf.get("band", n * row_len).reshape(n, -1)
-        term = buf.get("term", n * row_len).reshape(n, -1)
-        picked = buf.get("rows", n * row_len, img.dtype).reshape(n, -1)
-        for k in range(ky.shape[1]):
-            pick(ky[:, k], picked)
-            np.multiply(picked, wyb[:, k, None], out=band if k == 0 else term)
-            if k:
-                band += term
-        acc = buf.get("acc", n * cols * chans).reshape(n, -1)
-        term = buf.get("hterm", n * cols * chans).reshape(n, -1)
-        for k in range(cx.shape[1]):
-            part = acc if k == 0 else term
-            np.take(band, cx[:, k], axis=1, out=part)
-            part *= wxc[k]
-            if k:
-                acc += term
-        if info is None:
-            dst[r0:r1] = acc
-        elif convex:  # within [min, max] of the source up to a few ulps: rint stays in range
-            np.rint(acc, out=dst[r0:r1], casting="unsafe")
-        else:
-            np.rint(acc, out=acc)
-            np.clip(acc, info.min, info.max, out=dst[r0:r1], casting="unsafe")
+    last = len(wxc) - 1  # weighted methods have at least 2 taps
+    n_max = min(step, rows)
+    buf = sm.Scratch()  # band buffers, allocated once: fresh memory costs more than maths
+    rows_buf = buf.get("rows", n_max * row_len, img.dtype).reshape(n_max, row_len)
+    if wy is not None and wx is not None:
+        band_buf = buf.get("band", n_max * row_len).reshape(n_max, row_len)
+        vterm_buf = buf.get("term", n_max * row_len).reshape(n_max, row_len)
+        acc_buf = buf.get("acc", n_max * cols * chans).reshape(n_max, cols * chans)
+        hterm_buf = buf.get("hterm", n_max * cols * chans).reshape(n_max, cols * chans)
+    bufsize = np.setbufsize(_BUFSIZE)  # a context variable: local to this call
+    try:
+        for r0 in range(0, rows, step):
+            r1 = min(rows, r0 + step)
+            n = r1 - r0
+            picked = rows_buf[:n]
+            if wy is None or wx is None:  # nearest
+                pick(ky[0][r0:r1], picked)
+                np.take(
+                    picked.reshape(n, width, chans), kx[0], axis=1, out=dst3[r0:r1], mode="clip"
+                )
+                continue
+            band, term = band_buf[:n], vterm_buf[:n]
+            for k, (index, weight) in enumerate(zip(ky, wyk, strict=True)):
+                pick(index[r0:r1], picked)
+                np.multiply(picked, weight[r0:r1], out=band if k == 0 else term)
+                if k:
+                    band += term
+            band3 = band.reshape(n, width, chans)
+            acc, term = acc_buf[:n], hterm_buf[:n]
+            for k, (index, weight) in enumerate(zip(kx, wxc, strict=True)):
+                part = acc if k == 0 else term
+                np.take(band3, index, axis=1, out=part.reshape(n, cols, chans), mode="clip")
+                part *= weight
+                if k and (k < last or info is not None):
+                    acc += term
+            if info is None:  # the last sum in float64 straight into the output
+                np.add(acc, term, out=dst[r0:r1], casting="same_kind")
+            elif convex:  # within [min, max] of the source up to a few ulps: rint stays in range
+                np.rint(acc, out=dst[r0:r1], casting="unsafe")
+            else:
+                np.rint(acc, out=acc)
+                np.clip(acc, info.min, info.max, out=dst[r0:r1], casting="unsafe")
+    finally:
+        np.setbufsize(bufsize)
     return out
