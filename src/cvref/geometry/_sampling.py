@@ -22,6 +22,10 @@ _BORDER_ALIASES = {"reflect-101": "reflect101", "reflect_101": "reflect101"}
 
 #: Destination pixels per band: float64 temporaries of a band stay in cache.
 BAND_PIXELS = 1 << 15
+#: NumPy's ufunc buffer (elements) while a warp runs: with the default 8192, broadcasting
+#: a row of coordinates against a column of row offsets, and casting ufuncs, ran 5-20%
+#: slower on 1080p warps. Element-wise results do not depend on it.
+BUFSIZE = 1024
 #: Source coordinates are clamped to +-LIMIT before conversion to integers.
 LIMIT = float(2**40)
 
@@ -365,6 +369,21 @@ def pull(
     value when transparent) whatever the border mode, and positions are clamped
     to +-2**40 before conversion to integers.
     """
+    old_bufsize = np.setbufsize(BUFSIZE)
+    try:
+        return _pull(src, coords, out, sampler, checked=checked)
+    finally:
+        np.setbufsize(old_bufsize)
+
+
+def _pull(
+    src: Source,
+    coords: Callable[[int, int, NDArray[np.float64], NDArray[np.float64]], None],
+    out: NDArray,
+    sampler: Callable[..., object],
+    *,
+    checked: bool,
+) -> NDArray:
     rows, cols = out.shape[:2]
     c = src.channels
     step = max(1, BAND_PIXELS // max(1, cols * c))
