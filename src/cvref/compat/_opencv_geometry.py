@@ -10,9 +10,11 @@ behavioural spec ``spec/geometry-warps.md`` and measurements of the installed wh
   row (vector body) and the last ``W % 16`` (scalar tail); nearest rounds half to even,
   bilinear blends the four taps with three float32 FMAs; every tap meets the border on
   its own.
-- INTER_CUBIC (any depth, 1 to 4 channels): OpenCV 5's table-free kernel, float32
-  Keys weights with ``A = -0.75`` and FMA accumulation; a batch of 8 pixels whose
-  4x4 windows all lie outside the image gets the exact border value. 2-channel images
+- INTER_CUBIC on uint8, uint16, float32 with 1, 3 or 4 channels: OpenCV 5's table-free
+  kernel, float32 Keys weights with ``A = -0.75`` and FMA accumulation; a batch of 8
+  pixels whose 4x4 windows all lie outside the image gets the exact border value;
+  positions are clamped to [-max(side, 16), 2 max(side, 16)] by the vector min/max, which
+  turns NaN into the lower bound. 2-channel images
   and float64 run the scalar reference routine instead (`_cubic_ref`): the same
   unquantised float32 fractions, float32 weights grouped differently, per-row FMA
   chains (float64 work for float64) whose first fusion depends, for windows that leave
