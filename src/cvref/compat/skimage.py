@@ -41,28 +41,8 @@ from numpy.typing import ArrayLike, NDArray
 from cvref._core.dtypes import SUPPORTED_DTYPES
 from cvref._core.errors import ShapeError
 from cvref._core.validate import check_array, check_real
-from cvref.compat._skimage_color import (
-    deltaE_cie76,
-    deltaE_ciede2000,
-    gray2rgb,
-    hsv2rgb,
-    lab2rgb,
-    lab2xyz,
-    luv2rgb,
-    luv2xyz,
-    rgb2gray,
-    rgb2hsv,
-    rgb2lab,
-    rgb2luv,
-    rgb2xyz,
-    rgb2ycbcr,
-    rgb2yuv,
-    xyz2lab,
-    xyz2luv,
-    xyz2rgb,
-    ycbcr2rgb,
-    yuv2rgb,
-)
+from cvref.compat._skimage_color import *  # noqa: F403 (skimage.color)
+from cvref.compat._skimage_color import __all__ as _color_all
 from cvref.compat._skimage_geometry import *  # noqa: F403 (skimage.transform)
 from cvref.compat._skimage_geometry import __all__ as _geometry_all
 from cvref.intensity import apply_lut, negative
@@ -76,36 +56,17 @@ __all__ = [
     "adjust_gamma",
     "adjust_log",
     "cumulative_distribution",
-    "deltaE_cie76",
-    "deltaE_ciede2000",
     "equalize_adapthist",
     "equalize_hist",
-    "gray2rgb",
     "histogram",
-    "hsv2rgb",
     "img_as_float",
     "img_as_ubyte",
     "img_as_uint",
     "invert",
-    "lab2rgb",
-    "lab2xyz",
-    "luv2rgb",
-    "luv2xyz",
     "mean_squared_error",
     "peak_signal_noise_ratio",
     "rescale_intensity",
-    "rgb2gray",
-    "rgb2hsv",
-    "rgb2lab",
-    "rgb2luv",
-    "rgb2xyz",
-    "rgb2ycbcr",
-    "rgb2yuv",
-    "xyz2lab",
-    "xyz2luv",
-    "xyz2rgb",
-    "ycbcr2rgb",
-    "yuv2rgb",
+    *_color_all,
     *_geometry_all,
     *(n for n in _estimation_all if n not in _geometry_all),
 ]
