@@ -15,13 +15,6 @@ __all__ = ["RESIZE_METHODS", "resize"]
 
 RESIZE_METHODS = ("nearest", "nearest-exact", "bilinear", "area", "bicubic", "lanczos4")
 
-#: ufunc buffer size (elements) during the band loop. With numpy's default 8192, a
-#: (n, L) band times an (n, 1) column of row weights runs about 3x slower than a
-#: scalar multiply when L is below about half the buffer (measured with numpy 2.5:
-#: L = 1920..4096 slow, 4800 and up fast); a 1024 buffer keeps rows of 1920 values on
-#: the fast path. Elementwise ops only (no reductions): results unchanged.
-_BUFSIZE = 1024
-
 
 def _axis(
     n_src: int, n_dst: int, scale: float, method: str, a: float
@@ -212,8 +205,7 @@ def resize(
         vterm_buf = buf.get("term", n_max * row_len).reshape(n_max, row_len)
         acc_buf = buf.get("acc", n_max * cols * chans).reshape(n_max, cols * chans)
         hterm_buf = buf.get("hterm", n_max * cols * chans).reshape(n_max, cols * chans)
-    bufsize = np.setbufsize(_BUFSIZE)  # a context variable: local to this call
-    try:
+    with sm.small_ufunc_buffer():  # row-weight broadcasts are 3x faster with it
         for r0 in range(0, rows, step):
             r1 = min(rows, r0 + step)
             n = r1 - r0
@@ -245,6 +237,4 @@ def resize(
             else:
                 np.rint(acc, out=acc)
                 np.clip(acc, info.min, info.max, out=dst[r0:r1], casting="unsafe")
-    finally:
-        np.setbufsize(bufsize)
     return out

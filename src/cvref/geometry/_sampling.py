@@ -7,7 +7,8 @@ integers) and samples the source there; this module does the sampling.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 
 import numpy as np
 from numpy.typing import NDArray
@@ -22,10 +23,24 @@ _BORDER_ALIASES = {"reflect-101": "reflect101", "reflect_101": "reflect101"}
 
 #: Destination pixels per band: float64 temporaries of a band stay in cache.
 BAND_PIXELS = 1 << 15
-#: NumPy's ufunc buffer (elements) while a warp runs: with the default 8192, broadcasting
-#: a row of coordinates against a column of row offsets, and casting ufuncs, ran 5-20%
-#: slower on 1080p warps. Element-wise results do not depend on it.
+#: NumPy's ufunc buffer (elements) while a warp or resize runs. With the default 8192,
+#: an (n, L) band times an (n, 1) column ran about 3x slower than a scalar multiply for
+#: rows of L = 1920..4096 values (numpy 2.5), and 1080p warps 5-20% slower. Element-wise
+#: results do not depend on it.
 BUFSIZE = 1024
+
+
+@contextmanager
+def small_ufunc_buffer() -> Iterator[None]:
+    """Run the block with NumPy's ufunc buffer at `BUFSIZE` (a context variable, so
+    local to this thread and call), restored afterwards."""
+    old = np.setbufsize(BUFSIZE)
+    try:
+        yield
+    finally:
+        np.setbufsize(old)
+
+
 #: Source coordinates are clamped to +-LIMIT before conversion to integers.
 LIMIT = float(2**40)
 
@@ -369,21 +384,14 @@ def pull(
     value when transparent) whatever the border mode, and positions are clamped
     to +-2**40 before conversion to integers.
     """
-    old_bufsize = np.setbufsize(BUFSIZE)
-    try:
-        return _pull(src, coords, out, sampler, checked=checked)
-    finally:
-        np.setbufsize(old_bufsize)
+    with small_ufunc_buffer():
+        _pull_bands(src, coords, out, sampler, checked)
+    return out
 
 
-def _pull(
-    src: Source,
-    coords: Callable[[int, int, NDArray[np.float64], NDArray[np.float64]], None],
-    out: NDArray,
-    sampler: Callable[..., object],
-    *,
-    checked: bool,
-) -> NDArray:
+def _pull_bands(
+    src: Source, coords: Callable[..., None], out: NDArray, sampler: Callable, checked: bool
+) -> None:
     rows, cols = out.shape[:2]
     c = src.channels
     step = max(1, BAND_PIXELS // max(1, cols * c))
@@ -430,4 +438,3 @@ def _pull(
                 np.rint(v, out=v)
                 np.clip(v, info.min, info.max, out=v)
                 target[:, k] = v
-    return out
