@@ -111,21 +111,22 @@ def reprojection_residuals(matrix: NDArray[np.float64], src: ArrayLike, dst: Arr
 
     Parameters
     ----------
-    matrix : (3, 3) ndarray
-        Maps src to dst.
+    matrix : (3, 3) or (B, 3, 3) ndarray
+        Maps src to dst; a stack gives one row of residuals per matrix.
     src, dst : (N, 2) ndarray
         Corresponding points.
 
     Returns
     -------
-    (N,) ndarray of float64
+    (N,) or (B, N) ndarray of float64
     """
     p = np.asarray(src, dtype=np.float64)
     q = np.asarray(dst, dtype=np.float64)
-    m = np.asarray(matrix, dtype=np.float64)
-    u = m[0, 0] * p[:, 0] + m[0, 1] * p[:, 1] + m[0, 2]
-    v = m[1, 0] * p[:, 0] + m[1, 1] * p[:, 1] + m[1, 2]
-    w = m[2, 0] * p[:, 0] + m[2, 1] * p[:, 1] + m[2, 2]
+    m = np.asarray(matrix, dtype=np.float64)[..., None]  # each entry against all points
+    x, y = p[:, 0], p[:, 1]
+    u = m[..., 0, 0, :] * x + m[..., 0, 1, :] * y + m[..., 0, 2, :]
+    v = m[..., 1, 0, :] * x + m[..., 1, 1, :] * y + m[..., 1, 2, :]
+    w = m[..., 2, 0, :] * x + m[..., 2, 1, :] * y + m[..., 2, 2, :]
     far = w == 0
     safe = np.where(far, 1.0, w)
     out = np.hypot(u / safe - q[:, 0], v / safe - q[:, 1])

@@ -212,20 +212,6 @@ def _candidates(model: str, p: NDArray, q: NDArray) -> tuple[NDArray, NDArray[np
     return np.stack([np.eye(3) if h is None else h for h in found]), ok
 
 
-def _residuals_batch(h: NDArray[np.float64], p: NDArray, q: NDArray) -> NDArray[np.float64]:
-    """`reprojection_residuals` of (B, 3, 3) models as (B, N), the same arithmetic."""
-    x, y = p[:, 0], p[:, 1]
-    m = h[:, :, :, None]
-    u = m[:, 0, 0] * x + m[:, 0, 1] * y + m[:, 0, 2]
-    v = m[:, 1, 0] * x + m[:, 1, 1] * y + m[:, 1, 2]
-    w = m[:, 2, 0] * x + m[:, 2, 1] * y + m[:, 2, 2]
-    far = w == 0
-    safe = np.where(far, 1.0, w)
-    out = np.hypot(u / safe - q[:, 0], v / safe - q[:, 1])
-    out[far] = np.inf
-    return out
-
-
 def _inlier_bounds(
     h: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64], thr: float
 ) -> NDArray[np.intp]:
@@ -490,7 +476,7 @@ def lmeds(
     for start in range(0, needed, _CHUNK):
         idx = _samples(gen, n, m, min(_CHUNK, needed - start))
         hs, valid = _candidates(model, p[idx], q[idx])
-        meds = np.median(_residuals_batch(hs[valid], p, q) ** 2, axis=1)
+        meds = np.median(reprojection_residuals(hs[valid], p, q) ** 2, axis=1)
         for h, med in zip(hs[valid], meds.tolist(), strict=True):
             if med < best_med:
                 best, best_med = h, med
