@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import importlib
+import subprocess
+import sys
 
 import pytest
 
@@ -41,3 +43,19 @@ def test_public_functions_document_parameters_returns_and_examples(name):
         doc = getattr(module, attr).__doc__
         for section in ("Parameters", "Returns", "Examples"):
             assert section in doc, f"{name}.{attr} lacks {section}"
+
+
+def test_every_module_imports_without_docstrings():
+    # shared docstring pieces are filled in at import time (cvref._core.docs); under
+    # python -OO the docstrings are None and the imports must still work
+    code = "import " + ", ".join(MODULES)
+    run = subprocess.run([sys.executable, "-OO", "-c", code], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+
+
+def test_shared_docstring_pieces_are_filled_in():
+    for name in MODULES:
+        module = importlib.import_module(name)
+        for attr in module.__all__:
+            doc = getattr(module, attr).__doc__ or ""
+            assert "%(" not in doc, f"{name}.{attr} has an unfilled docstring field"

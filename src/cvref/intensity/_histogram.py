@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.docs import fill_docs
 from cvref._core.dtypes import is_integer
 from cvref._core.validate import check_image, check_real
 
@@ -195,5 +196,4 @@ def cdf(
     return np.divide(cum, total, out=np.zeros(cum.shape), where=total > 0)
 
 
-for _f in (histogram, pdf, cdf):
-    _f.__doc__ = _f.__doc__ % {"params": _PARAMS}  # type: ignore[operator]
+fill_docs({"params": _PARAMS}, histogram, pdf, cdf)

@@ -7,6 +7,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.docs import fill_docs
 from cvref._core.dtypes import SUPPORTED_DTYPES, dtype_max
 from cvref._core.validate import check_array, check_real, check_same_shape
 
@@ -128,5 +129,4 @@ def psnr(image0: ArrayLike, image1: ArrayLike, *, data_range: float | None = Non
     return float(10.0 * np.log10(peak * peak / err))
 
 
-for _f in (mse, rmse, psnr):
-    _f.__doc__ = _f.__doc__ % {"pair": _PAIR_DOC}  # type: ignore[operator]
+fill_docs({"pair": _PAIR_DOC}, mse, rmse, psnr)
