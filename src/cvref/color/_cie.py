@@ -7,6 +7,7 @@ from functools import cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.docs import fill_docs
 from cvref._core.validate import check_choice
 from cvref.color._common import (
     BAND_PIXELS,
@@ -196,6 +197,18 @@ def xyz_to_rgb(
     return pixel_bands(v, kernel, float_type(v.dtype))
 
 
+_WHITE = """white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+        Reference white (2-degree observer, from its chromaticity)."""
+
+
+def _white_input(
+    values: ArrayLike, name: str, white: str | tuple[float, float, float]
+) -> tuple[NDArray, NDArray, np.dtype]:
+    """The checked (..., 3) input `name`, the XYZ of `white` and the float dtype of the result."""
+    arr = colour_image(values, name, channels=(3,))
+    return arr, white_xyz(white), float_type(arr.dtype)
+
+
 def _f(t: NDArray) -> NDArray:
     """The CIE f of a float64 array, in place: cbrt above epsilon, linear below."""
     t = np.asarray(t, dtype=np.float64)
@@ -254,8 +267,7 @@ def xyz_to_lab(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     ----------
     xyz : (..., 3) ndarray of float32 or float64
         XYZ with Y of white = 1.
-    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
-        Reference white (2-degree observer, from its chromaticity).
+    %(white)s
 
     Returns
     -------
@@ -276,13 +288,12 @@ def xyz_to_lab(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     >>> xyz_to_lab(np.array([0.950456, 1.0, 1.089058])).round(4).tolist()
     [100.0, 0.0, -0.0]
     """
-    v = colour_image(xyz, "xyz", channels=(3,))
-    wn = white_xyz(white)
+    v, wn, out_type = _white_input(xyz, "xyz", white)
 
     def kernel(block: NDArray, out: NDArray) -> None:
         _lab_planes([block[:, i] / wn[i] for i in range(3)], out)
 
-    return pixel_bands(v, kernel, float_type(v.dtype))
+    return pixel_bands(v, kernel, out_type)
 
 
 def lab_to_xyz(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
@@ -291,7 +302,7 @@ def lab_to_xyz(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     Parameters
     ----------
     lab : (..., 3) ndarray of float32 or float64
-    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+    %(white)s
 
     Returns
     -------
@@ -302,14 +313,13 @@ def lab_to_xyz(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     >>> lab_to_xyz(np.array([100.0, 0.0, 0.0])).round(6).tolist()
     [0.950456, 1.0, 1.089058]
     """
-    v = colour_image(lab, "lab", channels=(3,))
-    wn = white_xyz(white)
+    v, wn, out_type = _white_input(lab, "lab", white)
 
     def kernel(block: NDArray, out: NDArray) -> None:
         for i, p in enumerate(_xyz_planes(block, wn)):
             out[:, i] = p
 
-    return pixel_bands(v, kernel, float_type(v.dtype))
+    return pixel_bands(v, kernel, out_type)
 
 
 def _uv(xyz: NDArray) -> tuple[NDArray, NDArray]:
@@ -327,7 +337,7 @@ def xyz_to_luv(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     Parameters
     ----------
     xyz : (..., 3) ndarray of float32 or float64
-    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+    %(white)s
 
     Returns
     -------
@@ -338,8 +348,7 @@ def xyz_to_luv(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     >>> xyz_to_luv(np.array([0.950456, 1.0, 1.089058])).round(4).tolist()
     [100.0, 0.0, 0.0]
     """
-    v = colour_image(xyz, "xyz", channels=(3,))
-    wn = white_xyz(white)
+    v, wn, out_type = _white_input(xyz, "xyz", white)
     un, vn = _uv(wn)
 
     def formula(block: NDArray) -> NDArray:
@@ -348,7 +357,7 @@ def xyz_to_luv(xyz: ArrayLike, *, white: str | tuple[float, float, float] = "D65
         lum = 116 * _f(x[..., 1] / wn[1]) - 16
         return np.stack([lum, 13 * lum * (up - un), 13 * lum * (vp - vn)], axis=-1)
 
-    return map_pixels(v, formula, float_type(v.dtype))
+    return map_pixels(v, formula, out_type)
 
 
 def luv_to_xyz(luv: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
@@ -357,7 +366,7 @@ def luv_to_xyz(luv: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     Parameters
     ----------
     luv : (..., 3) ndarray of float32 or float64
-    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+    %(white)s
 
     Returns
     -------
@@ -368,8 +377,7 @@ def luv_to_xyz(luv: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     >>> luv_to_xyz(np.array([100.0, 0.0, 0.0])).round(6).tolist()
     [0.950456, 1.0, 1.089058]
     """
-    src = colour_image(luv, "luv", channels=(3,))
-    wn = white_xyz(white)
+    src, wn, out_type = _white_input(luv, "luv", white)
     un, vn = _uv(wn)
 
     def formula(block: NDArray) -> NDArray:
@@ -385,7 +393,7 @@ def luv_to_xyz(luv: ArrayLike, *, white: str | tuple[float, float, float] = "D65
         out[lum == 0] = 0.0
         return out
 
-    return map_pixels(src, formula, float_type(src.dtype))
+    return map_pixels(src, formula, out_type)
 
 
 def rgb_to_lab(image: ArrayLike, *, white: str | tuple[float, float, float] = "D65") -> NDArray:
@@ -394,8 +402,8 @@ def rgb_to_lab(image: ArrayLike, *, white: str | tuple[float, float, float] = "D
     Parameters
     ----------
     image : (..., 3) ndarray of uint8, uint16, float32 or float64
-    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
-        The Lab reference white (the sRGB white is D65; no chromatic adaptation).
+    %(white)s
+        It is the L*a*b* white; the sRGB white stays D65 (no chromatic adaptation).
 
     Returns
     -------
@@ -406,9 +414,7 @@ def rgb_to_lab(image: ArrayLike, *, white: str | tuple[float, float, float] = "D
     >>> rgb_to_lab(np.array([[[255, 255, 255]]], np.uint8)).round(4).tolist()
     [[[100.0, 0.0, 0.0]]]
     """
-    img = colour_image(image, channels=(3,))
-    out_type = float_type(img.dtype)
-    wn = white_xyz(white)
+    img, wn, out_type = _white_input(image, "image", white)
     matrix = srgb_matrix()
 
     def kernel(block: NDArray, out: NDArray) -> None:
@@ -431,7 +437,7 @@ def lab_to_rgb(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     Parameters
     ----------
     lab : (..., 3) ndarray of float32 or float64
-    white : {"D65", "D50"} or (Xn, Yn, Zn), optional
+    %(white)s
 
     Returns
     -------
@@ -442,9 +448,7 @@ def lab_to_rgb(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65
     >>> lab_to_rgb(np.array([100.0, 0.0, 0.0])).round(5).tolist()
     [1.0, 1.0, 1.0]
     """
-    v = colour_image(lab, "lab", channels=(3,))
-    out_type = float_type(v.dtype)
-    wn = white_xyz(white)
+    v, wn, out_type = _white_input(lab, "lab", white)
     inverse = _inverse_srgb_matrix()
 
     def kernel(block: NDArray, out: NDArray) -> None:
@@ -456,6 +460,8 @@ def lab_to_rgb(lab: ArrayLike, *, white: str | tuple[float, float, float] = "D65
 
     return pixel_bands(v, kernel, out_type)
 
+
+fill_docs({"white": _WHITE}, xyz_to_lab, lab_to_xyz, xyz_to_luv, luv_to_xyz, rgb_to_lab, lab_to_rgb)
 
 _METHODS = ("CIE 1976", "CIE 2000")
 

@@ -11,6 +11,13 @@ from cvref.color._common import colour_image, to_dtype, unit_scale
 __all__ = ["cmy_to_cmyk", "cmy_to_rgb", "cmyk_to_cmy", "rgb_to_cmy"]
 
 
+def _fractions(image: ArrayLike, channels: int) -> tuple[NDArray, float, NDArray]:
+    """The checked image, its white level and its values as float64 fractions of white."""
+    img = colour_image(image, channels=(channels,))
+    scale = unit_scale(img.dtype)
+    return img, scale, img.astype(np.float64) / scale
+
+
 def rgb_to_cmy(image: ArrayLike) -> NDArray:
     """Cyan, magenta, yellow: ``(C, M, Y) = max - (R, G, B)``.
 
@@ -75,9 +82,7 @@ def cmy_to_cmyk(image: ArrayLike) -> NDArray:
     >>> cmy_to_cmyk(np.array([[[0.2, 0.5, 0.6]]])).round(6).tolist()
     [[[0.0, 0.375, 0.5, 0.2]]]
     """
-    img = colour_image(image, channels=(3,))
-    scale = unit_scale(img.dtype)
-    cmy = img.astype(np.float64) / scale
+    img, scale, cmy = _fractions(image, 3)
     k = np.min(cmy, axis=-1, keepdims=True)
     rest = np.divide(cmy - k, 1 - k, out=np.zeros_like(cmy), where=k < 1)
     return to_dtype(np.concatenate([rest, k], axis=-1) * scale, img.dtype)
@@ -100,8 +105,6 @@ def cmyk_to_cmy(image: ArrayLike) -> NDArray:
     >>> cmyk_to_cmy(np.array([[[0.0, 0.375, 0.5, 0.2]]])).round(6).tolist()
     [[[0.2, 0.5, 0.6]]]
     """
-    img = colour_image(image, channels=(4,))
-    scale = unit_scale(img.dtype)
-    x = img.astype(np.float64) / scale
+    img, scale, x = _fractions(image, 4)
     k = x[..., 3:]
     return to_dtype((x[..., :3] * (1 - k) + k) * scale, img.dtype)

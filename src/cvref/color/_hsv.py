@@ -8,6 +8,7 @@ from functools import cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.docs import fill_docs
 from cvref._core.dtypes import is_integer
 from cvref._core.validate import check_choice, check_real
 from cvref.color._common import BAND_PIXELS, colour_image, pixel_bands, unit_scale
@@ -22,6 +23,16 @@ _PARAMS = """
     channel_order : {"rgb", "bgr"}, optional
         Memory order of the RGB channels.
 """
+
+
+def _checked(
+    image: ArrayLike, hue_scale: float | None, channel_order: str
+) -> tuple[NDArray, float, tuple[int, int, int]]:
+    """The image, its hue scale and the memory channels of R, G and B, checked in that order."""
+    img = colour_image(image, channels=(3,))
+    scale = _scale(img, hue_scale)
+    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
+    return img, scale, (0, 1, 2) if channel_order == "rgb" else (2, 1, 0)
 
 
 def _scale(img: NDArray, hue_scale: float | None) -> float:
@@ -114,8 +125,7 @@ def rgb_to_hsv(
     array([[[  0, 255, 255],
             [120, 255, 255]]], dtype=uint8)
     """
-    img = colour_image(image, channels=(3,))
-    return _forward(img, _scale(img, hue_scale), channel_order, hls=False)
+    return _forward(image, hue_scale, channel_order, hls=False)
 
 
 def rgb_to_hls(
@@ -137,11 +147,10 @@ def rgb_to_hls(
     >>> rgb_to_hls(np.array([[[255, 0, 0]]], np.uint8))
     array([[[  0, 128, 255]]], dtype=uint8)
     """
-    img = colour_image(image, channels=(3,))
-    return _forward(img, _scale(img, hue_scale), channel_order, hls=True)
+    return _forward(image, hue_scale, channel_order, hls=True)
 
 
-def _forward(img: NDArray, scale: float, channel_order: str, hls: bool) -> NDArray:
+def _forward(image: ArrayLike, hue_scale: float | None, channel_order: str, hls: bool) -> NDArray:
     """RGB -> (H, S, V) or (H, L, S), band by band of pixels.
 
     With a whole hue scale, uint8 goes through exact tables (`_tables_kernel`) and
@@ -149,8 +158,7 @@ def _forward(img: NDArray, scale: float, channel_order: str, hls: bool) -> NDArr
     of `convert` in fewer passes. `convert` is the reference: it serves integers with
     a fractional hue scale and float bands with a non-finite value.
     """
-    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
-    order = (0, 1, 2) if channel_order == "rgb" else (2, 1, 0)
+    img, scale, order = _checked(image, hue_scale, channel_order)
     if img.dtype == np.uint8 and float(scale).is_integer():
         return pixel_bands(img, _tables_kernel(order, int(scale), hls), img.dtype)
     if is_integer(img.dtype) and float(scale).is_integer():
@@ -500,7 +508,7 @@ def _sector_tables(order: tuple[int, int, int]) -> tuple[NDArray[np.intp], NDArr
     return _frozen(rows), _frozen((k - j + 2 * (j // 2) + 1).astype(np.float64))
 
 
-def _backward(img: NDArray, scale: float, channel_order: str, hls: bool) -> NDArray:
+def _backward(image: ArrayLike, hue_scale: float | None, channel_order: str, hls: bool) -> NDArray:
     """(H, S, V) or (H, L, S) -> RGB, band by band of pixels.
 
     The fast kernel evaluates the reference formula (`_sector` and `_emit`) with the
@@ -509,8 +517,7 @@ def _backward(img: NDArray, scale: float, channel_order: str, hls: bool) -> NDAr
     and the hue is reduced modulo 6 and 2 exactly by table. Bands with a
     non-finite or negative hue, or one beyond `_SECTORS`, take the reference.
     """
-    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
-    order = (0, 1, 2) if channel_order == "rgb" else (2, 1, 0)
+    img, scale, order = _checked(image, hue_scale, channel_order)
     rows, offset = _sector_tables(order)
     columns = _pixel_columns()
     top = unit_scale(img.dtype)
@@ -595,8 +602,7 @@ def hsv_to_rgb(
     >>> hsv_to_rgb(np.array([[[120, 255, 255]]], np.uint8))
     array([[[  0,   0, 255]]], dtype=uint8)
     """
-    img = colour_image(image, channels=(3,))
-    return _backward(img, _scale(img, hue_scale), channel_order, hls=False)
+    return _backward(image, hue_scale, channel_order, hls=False)
 
 
 def hls_to_rgb(
@@ -617,9 +623,7 @@ def hls_to_rgb(
     >>> hls_to_rgb(np.array([[[0, 128, 255]]], np.uint8))
     array([[[255,   1,   1]]], dtype=uint8)
     """
-    img = colour_image(image, channels=(3,))
-    return _backward(img, _scale(img, hue_scale), channel_order, hls=True)
+    return _backward(image, hue_scale, channel_order, hls=True)
 
 
-for _f in (rgb_to_hsv, rgb_to_hls, hsv_to_rgb, hls_to_rgb):
-    _f.__doc__ = _f.__doc__ % {"params": _PARAMS}  # type: ignore[operator]
+fill_docs({"params": _PARAMS}, rgb_to_hsv, rgb_to_hls, hsv_to_rgb, hls_to_rgb)

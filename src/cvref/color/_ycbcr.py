@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.docs import fill_docs
 from cvref._core.dtypes import dtype_max, is_integer
 from cvref._core.validate import check_choice
 from cvref.color._common import BAND_PIXELS, colour_image, pixel_bands, unit_scale
@@ -46,9 +47,26 @@ def _levels(dtype: np.dtype, full_range: bool) -> tuple[float, float, float, flo
     return 16 * unit, 219 * unit, 128 * unit, 224 * unit
 
 
-def _workspace(img: NDArray) -> NDArray:
-    """Four float64 planes of one band, reused by every band of `img`."""
-    return np.empty((4, max(1, min(BAND_PIXELS, img.size // 3))))
+def _setup(image: ArrayLike, standard: str, full_range: bool, channel_order: str) -> tuple:
+    """The checked image and the constants of both directions' kernels.
+
+    In order: the image, its `unit_scale`, (Kr, Kg, Kb), the `_levels`, the memory
+    channels of R and B, the integer maximum (None for floats), the chroma divisors
+    ``2 (1 - Kb)`` and ``2 (1 - Kr)`` as a (2, 1) column, the spans of (Y', Cb, Cr)
+    as a (3, 1) column, and four float64 planes of one band, reused by every band.
+    """
+    img = colour_image(image, channels=(3,))
+    kr, kg, kb = _coefficients(standard)
+    y0, ys, c0, cs = _levels(img.dtype, full_range)
+    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
+    channels = (0, 2) if channel_order == "rgb" else (2, 0)
+    top = float(dtype_max(img.dtype)) if is_integer(img.dtype) else None
+    # Pb = (B - Y') / (2 (1 - Kb)), Pr = (R - Y') / (2 (1 - Kr)), in one call
+    halves = np.array([[2 * (1 - kb)], [2 * (1 - kr)]])
+    spans = np.array([[ys], [cs], [cs]])
+    work = np.empty((4, max(1, min(BAND_PIXELS, img.size // 3))))
+    scale = unit_scale(img.dtype)
+    return img, scale, (kr, kg, kb), (y0, ys, c0, cs), channels, top, halves, spans, work
 
 
 # The kernels below work on contiguous float64 planes of a band and combine the two
@@ -100,17 +118,9 @@ def rgb_to_ycbcr(
     >>> rgb_to_ycbcr(np.array([[[255, 0, 0]]], np.uint8))
     array([[[ 76,  85, 255]]], dtype=uint8)
     """
-    img = colour_image(image, channels=(3,))
-    kr, kg, kb = _coefficients(standard)
-    scale = unit_scale(img.dtype)
-    y0, ys, c0, cs = _levels(img.dtype, full_range)
-    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
-    jr, jb = (0, 2) if channel_order == "rgb" else (2, 0)
-    top = float(dtype_max(img.dtype)) if is_integer(img.dtype) else None
-    # Pb = (B - Y') / (2 (1 - Kb)), Pr = (R - Y') / (2 (1 - Kr)), in one call
-    halves = np.array([[2 * (1 - kb)], [2 * (1 - kr)]])
-    spans = np.array([[ys], [cs], [cs]])
-    work = _workspace(img)
+    img, scale, (kr, kg, kb), (y0, ys, c0, cs), (jr, jb), top, halves, spans, work = _setup(
+        image, standard, full_range, channel_order
+    )
 
     def kernel(block: NDArray, out: NDArray) -> None:
         planes = work[:, : block.shape[0]]
@@ -173,16 +183,9 @@ def ycbcr_to_rgb(
     >>> ycbcr_to_rgb(np.array([[[76, 85, 255]]], np.uint8))
     array([[[254,   0,   0]]], dtype=uint8)
     """
-    img = colour_image(image, channels=(3,))
-    kr, kg, kb = _coefficients(standard)
-    y0, ys, c0, cs = _levels(img.dtype, full_range)
-    scale = unit_scale(img.dtype)
-    check_choice(channel_order, "channel_order", ("rgb", "bgr"))
-    jr, jb = (0, 2) if channel_order == "rgb" else (2, 0)
-    top = float(dtype_max(img.dtype)) if is_integer(img.dtype) else None
-    halves = np.array([[2 * (1 - kb)], [2 * (1 - kr)]])
-    spans = np.array([[ys], [cs], [cs]])
-    work = _workspace(img)
+    img, scale, (kr, kg, kb), (y0, ys, c0, cs), (jr, jb), top, halves, spans, work = _setup(
+        image, standard, full_range, channel_order
+    )
 
     def kernel(block: NDArray, out: NDArray) -> None:
         planes = work[:, : block.shape[0]]
@@ -214,5 +217,4 @@ def ycbcr_to_rgb(
     return pixel_bands(img, kernel, img.dtype)
 
 
-for _f in (rgb_to_ycbcr, ycbcr_to_rgb):
-    _f.__doc__ = _f.__doc__ % {"params": _PARAMS}  # type: ignore[operator]
+fill_docs({"params": _PARAMS}, rgb_to_ycbcr, ycbcr_to_rgb)
