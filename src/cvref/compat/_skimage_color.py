@@ -34,6 +34,7 @@ import numpy as np
 from numpy.exceptions import AxisError
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.docs import fill_docs
 from cvref._core.errors import ShapeError
 from cvref._core.validate import check_array
 
@@ -154,6 +155,20 @@ _NEGATIVE_Z = (
     "that have been clipped to zero"
 )
 
+# Text shared by several docstrings, written once: the public functions' docstrings are
+# %-formatted with this dict at the end of the module (so a literal % is written %%).
+_DOCS = {
+    "channel_axis": """channel_axis : int, optional
+        The axis of the channels.""",
+    "white": """illuminant : {"A", "B", "C", "D50", "D55", "D65", "D75", "E"}, optional
+        The reference white (case-insensitive).
+    observer : {"2", "10", "R"}, optional
+        CIE 1931 2-degree, CIE 1964 10-degree, or "R" (scikit-image's alternative
+        white for D50, D55, D65; the 2-degree value for the others).""",
+    # the result's dtype (the module docstring gives the rule)
+    "float": "float64 (float32 for float16/float32 input)",
+}
+
 
 # --- input handling -----------------------------------------------------------------------
 
@@ -182,17 +197,22 @@ def _array(value: ArrayLike, name: str) -> NDArray:
     return check_array(arr, name, allow_empty=True)
 
 
+def _index(channel_axis: Any) -> int:
+    """`channel_axis` as a Python int (TypeError for anything that is not an integer)."""
+    try:
+        return operator.index(channel_axis)
+    except TypeError:
+        raise TypeError(
+            f"channel_axis must be an int, got {type(channel_axis).__name__} {channel_axis!r}"
+        ) from None
+
+
 def _axis(channel_axis: Any, ndim: int, name: str, *, none_is_last: bool = True) -> int:
     """`channel_axis` normalised to 0 .. ndim - 1 (None means -1 in the conversions, as in
     scikit-image, but not in gray2rgb)."""
     if channel_axis is None and none_is_last:
         channel_axis = -1
-    try:
-        axis = operator.index(channel_axis)
-    except TypeError:
-        raise TypeError(
-            f"channel_axis must be an int, got {type(channel_axis).__name__} {channel_axis!r}"
-        ) from None
+    axis = _index(channel_axis)
     if not -ndim <= axis < ndim:
         raise AxisError(
             f"channel_axis={axis} is out of bounds for {name} with {ndim} dimension(s); "
@@ -286,12 +306,11 @@ def rgb2gray(rgb: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     rgb : (..., 3, ...) array_like
         RGB image, 3 channels along `channel_axis`; any real dtype.
-    channel_axis : int, optional
-        The axis of the channels.
+    %(channel_axis)s
 
     Returns
     -------
-    (...) ndarray of float64 (float32 for float16/float32 input)
+    (...) ndarray of %(float)s
         The channel axis removed; a single pixel (3,) gives a 0-d value.
 
     Raises
@@ -352,11 +371,11 @@ def rgb2hsv(rgb: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     rgb : (..., 3, ...) array_like
         RGB image, 3 channels along `channel_axis`.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `rgb`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `rgb`, %(float)s
 
     Notes
     -----
@@ -402,16 +421,16 @@ def hsv2rgb(hsv: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     hsv : (..., 3, ...) array_like
         HSV image, 3 channels along `channel_axis`.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `hsv`, float64 (float32 for float16/float32 input); not clipped
+    ndarray, the shape of `hsv`, %(float)s; not clipped
 
     Notes
     -----
     ``i = floor(6 H)``, ``f = 6 H - i``, ``p = V (1 - S)``, ``q = V (1 - f S)``,
-    ``t = V (1 - (1 - f) S)``; the sector is ``uint8(i) % 6`` with numpy's cast of
+    ``t = V (1 - (1 - f) S)``; the sector is ``uint8(i) %% 6`` with numpy's cast of
     the float to uint8 (so a negative or large hue picks the sector of ``i`` modulo
     256, not modulo 6: H = -0.5 gives sector 1), then (V, t, p), (q, V, p), (p, V, t),
     (p, q, V), (t, p, V), (V, p, q). A NaN hue takes sector 0 (the x86 cast; scikit-
@@ -451,6 +470,10 @@ def _decode_srgb(arr: NDArray) -> NDArray:
     return x
 
 
+def _rgb2xyz(arr: NDArray) -> NDArray:
+    return _product(_decode_srgb(arr), _XYZ_FROM_RGB)
+
+
 def _encode_srgb_clipped(arr: NDArray) -> NDArray:
     """sRGB encoding in place on `arr` (a fresh array), then clipped to [0, 1]."""
     mask = arr > 0.0031308
@@ -468,11 +491,11 @@ def rgb2xyz(rgb: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     rgb : (..., 3, ...) array_like
         sRGB image, 3 channels along `channel_axis`; floats are not clipped.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `rgb`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `rgb`, %(float)s
 
     Notes
     -----
@@ -488,7 +511,7 @@ def rgb2xyz(rgb: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     [0.950456, 1.0, 1.088754]
     """
     arr, axis = _prepare(rgb, "rgb", channel_axis)
-    return _back(_product(_decode_srgb(arr), _XYZ_FROM_RGB), axis)
+    return _back(_rgb2xyz(arr), axis)
 
 
 def _xyz2rgb(arr: NDArray) -> NDArray:
@@ -503,11 +526,11 @@ def xyz2rgb(xyz: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     xyz : (..., 3, ...) array_like
         CIE XYZ (D65, Y of white = 1), 3 channels along `channel_axis`.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `xyz`, float64 (float32 for float16/float32 input), in [0, 1]
+    ndarray, the shape of `xyz`, %(float)s, in [0, 1]
         Out-of-gamut colours are clipped without a warning; NaN stays NaN.
 
     Notes
@@ -562,14 +585,6 @@ def _lab2xyz(arr: NDArray, illuminant: Any, observer: Any, via: str, to: str) ->
     return out
 
 
-_ILLUMINANT_DOC = """
-    illuminant : {"A", "B", "C", "D50", "D55", "D65", "D75", "E"}, optional
-        The reference white (case-insensitive).
-    observer : {"2", "10", "R"}, optional
-        CIE 1931 2-degree, CIE 1964 10-degree, or "R" (scikit-image's alternative
-        white for D50, D55, D65; the 2-degree value for the others)."""
-
-
 @_quiet
 def xyz2lab(
     xyz: ArrayLike, illuminant: str = "D65", observer: str = "2", *, channel_axis: int = -1
@@ -579,12 +594,13 @@ def xyz2lab(
     Parameters
     ----------
     xyz : (..., 3, ...) array_like
-        CIE XYZ, Y of white = 1, 3 channels along `channel_axis`.%s
-    channel_axis : int, optional
+        CIE XYZ, Y of white = 1, 3 channels along `channel_axis`.
+    %(white)s
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `xyz`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `xyz`, %(float)s
 
     Raises
     ------
@@ -620,12 +636,13 @@ def lab2xyz(
     Parameters
     ----------
     lab : (..., 3, ...) array_like
-        L*a*b*, 3 channels along `channel_axis`.%s
-    channel_axis : int, optional
+        L*a*b*, 3 channels along `channel_axis`.
+    %(white)s
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `lab`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `lab`, %(float)s
 
     Warns
     -----
@@ -661,12 +678,13 @@ def rgb2lab(
     Parameters
     ----------
     rgb : (..., 3, ...) array_like
-        sRGB image, 3 channels along `channel_axis`.%s
-    channel_axis : int, optional
+        sRGB image, 3 channels along `channel_axis`.
+    %(white)s
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `rgb`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `rgb`, %(float)s
 
     Notes
     -----
@@ -678,8 +696,7 @@ def rgb2lab(
     [0.0, 0.0, 0.0]
     """
     arr, axis = _prepare(rgb, "rgb", channel_axis)
-    xyz = _product(_decode_srgb(arr), _XYZ_FROM_RGB)
-    return _back(_xyz2lab(xyz, illuminant, observer), axis)
+    return _back(_xyz2lab(_rgb2xyz(arr), illuminant, observer), axis)
 
 
 @_quiet
@@ -691,12 +708,13 @@ def lab2rgb(
     Parameters
     ----------
     lab : (..., 3, ...) array_like
-        L*a*b*, 3 channels along `channel_axis`.%s
-    channel_axis : int, optional
+        L*a*b*, 3 channels along `channel_axis`.
+    %(white)s
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `lab`, float64 (float32 for float16/float32 input), clipped to [0, 1]
+    ndarray, the shape of `lab`, %(float)s, clipped to [0, 1]
 
     Warns
     -----
@@ -711,10 +729,6 @@ def lab2rgb(
     arr, axis = _prepare(lab, "lab", channel_axis)
     xyz = _lab2xyz(arr, illuminant, observer, ", via XYZ", "sRGB")
     return _back(_xyz2rgb(xyz), axis)
-
-
-for _fn in (xyz2lab, lab2xyz, rgb2lab, lab2rgb):
-    _fn.__doc__ = (_fn.__doc__ or "") % _ILLUMINANT_DOC
 
 
 # --- L*u*v* -----------------------------------------------------------------------------------
@@ -773,12 +787,13 @@ def xyz2luv(
     Parameters
     ----------
     xyz : (..., 3, ...) array_like
-        CIE XYZ, Y of white = 1, 3 channels along `channel_axis`.%s
-    channel_axis : int, optional
+        CIE XYZ, Y of white = 1, 3 channels along `channel_axis`.
+    %(white)s
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `xyz`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `xyz`, %(float)s
 
     Notes
     -----
@@ -805,12 +820,13 @@ def luv2xyz(
     Parameters
     ----------
     luv : (..., 3, ...) array_like
-        L*u*v*, 3 channels along `channel_axis`.%s
-    channel_axis : int, optional
+        L*u*v*, 3 channels along `channel_axis`.
+    %(white)s
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `luv`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `luv`, %(float)s
 
     Notes
     -----
@@ -827,10 +843,6 @@ def luv2xyz(
     return _back(_luv2xyz(arr, illuminant, observer), axis)
 
 
-for _fn in (xyz2luv, luv2xyz):
-    _fn.__doc__ = (_fn.__doc__ or "") % _ILLUMINANT_DOC
-
-
 @_quiet
 def rgb2luv(rgb: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     """``skimage.color.rgb2luv``: ``xyz2luv(rgb2xyz(rgb))``, D65 2-degree only.
@@ -839,11 +851,11 @@ def rgb2luv(rgb: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     rgb : (..., 3, ...) array_like
         sRGB image, 3 channels along `channel_axis`.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `rgb`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `rgb`, %(float)s
 
     Examples
     --------
@@ -851,8 +863,7 @@ def rgb2luv(rgb: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     [100.0, 0.0, -0.0]
     """
     arr, axis = _prepare(rgb, "rgb", channel_axis)
-    xyz = _product(_decode_srgb(arr), _XYZ_FROM_RGB)
-    return _back(_xyz2luv(xyz, "D65", "2"), axis)
+    return _back(_xyz2luv(_rgb2xyz(arr), "D65", "2"), axis)
 
 
 @_quiet
@@ -863,11 +874,11 @@ def luv2rgb(luv: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     luv : (..., 3, ...) array_like
         L*u*v*, 3 channels along `channel_axis`.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `luv`, float64 (float32 for float16/float32 input), in [0, 1]
+    ndarray, the shape of `luv`, %(float)s, in [0, 1]
 
     Examples
     --------
@@ -889,11 +900,11 @@ def rgb2ycbcr(rgb: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     rgb : (..., 3, ...) array_like
         RGB image, 3 channels along `channel_axis`.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `rgb`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `rgb`, %(float)s
         Channels (Y, Cb, Cr); Y in 16..235 and Cb, Cr in 16..240 for [0, 1] input,
         not rounded or clipped.
 
@@ -924,11 +935,11 @@ def ycbcr2rgb(ycbcr: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ycbcr : (..., 3, ...) array_like
         (Y, Cb, Cr), 3 channels along `channel_axis`; floats in the studio range
         (Y 16..235, C 16..240).
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `ycbcr`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `ycbcr`, %(float)s
 
     Raises
     ------
@@ -969,11 +980,11 @@ def rgb2yuv(rgb: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     rgb : (..., 3, ...) array_like
         RGB image, 3 channels along `channel_axis`.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `rgb`, float64 (float32 for float16/float32 input)
+    ndarray, the shape of `rgb`, %(float)s
         (Y, U, V), Y in [0, 1], U in +-0.436, V in +-0.615 for [0, 1] input.
 
     Notes
@@ -998,11 +1009,11 @@ def yuv2rgb(yuv: ArrayLike, *, channel_axis: int = -1) -> NDArray:
     ----------
     yuv : (..., 3, ...) array_like
         (Y, U, V), 3 channels along `channel_axis`.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
-    ndarray, the shape of `yuv`, float64 (float32 for float16/float32 input); not clipped
+    ndarray, the shape of `yuv`, %(float)s; not clipped
 
     Examples
     --------
@@ -1046,7 +1057,7 @@ def deltaE_cie76(lab1: ArrayLike, lab2: ArrayLike, channel_axis: int = -1) -> ND
         L*a*b* colours with (at least) 3 channels along `channel_axis`; further
         channels are ignored. The two broadcast against each other (channel axis
         removed), whatever their numbers of dimensions.
-    channel_axis : int, optional
+    %(channel_axis)s
 
     Returns
     -------
@@ -1129,12 +1140,7 @@ def deltaE_ciede2000(
         )
     if first.ndim == 0:
         raise ShapeError("lab1 and lab2 must have a channel axis, got 0-d arrays")
-    try:
-        axis = operator.index(channel_axis) % first.ndim
-    except TypeError:
-        raise TypeError(
-            f"channel_axis must be an int, got {type(channel_axis).__name__} {channel_axis!r}"
-        ) from None
+    axis = _index(channel_axis) % first.ndim
     single = first.ndim == 1
     if single:  # one pair: the channel axis is the only one, whatever channel_axis says
         first, second, axis = first[None], second[None], 1
@@ -1211,3 +1217,6 @@ def _ciede2000(
     de2 += h_term**2
     de2 += r_term
     return np.sqrt(np.maximum(de2, 0))
+
+
+fill_docs(_DOCS, *(globals()[_name] for _name in __all__))

@@ -63,6 +63,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.docs import fill_docs
 from cvref._core.errors import ShapeError
 from cvref._core.fma import fma64
 from cvref._core.validate import check_array
@@ -178,6 +179,35 @@ _DELTA_E_OTHER = (
     "cie1994",
 )
 
+# --- docstring pieces shared by several functions (filled in at the end of the module) ---
+
+_KWARGS_DOC = """
+    **kwargs
+        Accepted and ignored, as colour-science ignores keywords the function
+        does not take."""
+
+_DOCS = {
+    "kwargs": _KWARGS_DOC,
+    "cctf": f"""
+    function : {{"sRGB"}}, optional
+        The transfer function, case-insensitive. Other names raise.{_KWARGS_DOC}
+
+    Returns
+    -------
+    ndarray of float64, same shape (a float64 scalar for 0-d input)
+
+    Raises
+    ------
+    NotImplementedError
+        If `function` is not 'sRGB'.""",
+    "illuminant": """
+    illuminant : (2,) array_like, optional
+        xy of the reference white. Default D65.""",
+    "transform": "chromatic_adaptation_transform : {"
+    + ", ".join(f'"{name}"' for name in _CAT_MATRICES)
+    + "} or None, optional",
+}
+
 
 # --- helpers --------------------------------------------------------------------------
 
@@ -207,6 +237,25 @@ def _rows(x: NDArray) -> NDArray:
 def _unrows(out: NDArray, x: NDArray) -> NDArray:
     """Undo `_rows` on an output."""
     return out[0] if x.ndim == 1 else out
+
+
+def _pixels(value: ArrayLike, name: str, channels: int = 3) -> tuple[NDArray, NDArray]:
+    """``(src, rows)``: `value` as `_float` checks it, and that as `_rows` shapes it.
+    Compute on ``rows``, then return ``_unrows(out, src)``."""
+    src = _float(value, name, channels)
+    return src, _rows(src)
+
+
+def _channels(x: NDArray) -> tuple[NDArray, NDArray, NDArray]:
+    """The first three channels of `x` (views)."""
+    return x[..., 0], x[..., 1], x[..., 2]
+
+
+def _core(function: Any, value: ArrayLike, name: str, channels: int) -> NDArray[np.float64]:
+    """A `cvref.color` core function on `value` in float64, quiet on non-finite input
+    (inf * 0, inf - inf)."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        return function(_float(value, name, channels))
 
 
 def _safe_divide(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:
@@ -277,7 +326,8 @@ def _adaptation(source: NDArray, target: NDArray, transform: str) -> NDArray[np.
     return np.linalg.inv(cone) @ np.diag((cone @ target) / (cone @ source)) @ cone
 
 
-def _cctf_name(function: object) -> None:
+def _apply_cctf(curve: Any, value: ArrayLike, function: object) -> Any:
+    """`curve` on `value` in float64, after checking that `function` names sRGB."""
     if not isinstance(function, str):
         raise TypeError(f"function must be a str, got {type(function).__name__}")
     if function.lower() != "srgb":
@@ -285,6 +335,8 @@ def _cctf_name(function: object) -> None:
             f"function={function!r} is not emulated: cvref.compat.colour implements only "
             "'sRGB' (colour-science knows many more transfer functions)"
         )
+    x = _float(value, "value")
+    return _result(curve(np.atleast_1d(x)).reshape(x.shape))
 
 
 def _decode(x: NDArray) -> NDArray[np.float64]:
@@ -301,21 +353,7 @@ def cctf_encoding(value: ArrayLike, function: str = "sRGB", **kwargs: Any) -> An
     Parameters
     ----------
     value : array_like of any real dtype, any shape
-        Linear light, nominally in [0, 1]; integers are taken as numbers.
-    function : {"sRGB"}, optional
-        The transfer function, case-insensitive. Other names raise.
-    **kwargs
-        Accepted and ignored, as colour-science ignores keywords the function
-        does not take.
-
-    Returns
-    -------
-    ndarray of float64, same shape (a float64 scalar for 0-d input)
-
-    Raises
-    ------
-    NotImplementedError
-        If `function` is not 'sRGB'.
+        Linear light, nominally in [0, 1]; integers are taken as numbers.%(cctf)s
 
     Notes
     -----
@@ -328,9 +366,7 @@ def cctf_encoding(value: ArrayLike, function: str = "sRGB", **kwargs: Any) -> An
     >>> cctf_encoding([0.0, 0.0031308, 0.5, 1.0]).round(9).tolist()
     [0.0, 0.040449936, 0.735356983, 1.0]
     """
-    _cctf_name(function)
-    x = _float(value, "value")
-    return _result(linear_to_srgb(np.atleast_1d(x)).reshape(x.shape))
+    return _apply_cctf(linear_to_srgb, value, function)
 
 
 def cctf_decoding(value: ArrayLike, function: str = "sRGB", **kwargs: Any) -> Any:
@@ -339,20 +375,7 @@ def cctf_decoding(value: ArrayLike, function: str = "sRGB", **kwargs: Any) -> An
     Parameters
     ----------
     value : array_like of any real dtype, any shape
-        Encoded values, nominally in [0, 1]; integers are taken as numbers.
-    function : {"sRGB"}, optional
-        The transfer function, case-insensitive. Other names raise.
-    **kwargs
-        Accepted and ignored.
-
-    Returns
-    -------
-    ndarray of float64, same shape (a float64 scalar for 0-d input)
-
-    Raises
-    ------
-    NotImplementedError
-        If `function` is not 'sRGB'.
+        Encoded values, nominally in [0, 1]; integers are taken as numbers.%(cctf)s
 
     Notes
     -----
@@ -365,9 +388,7 @@ def cctf_decoding(value: ArrayLike, function: str = "sRGB", **kwargs: Any) -> An
     >>> cctf_decoding([0.0, 0.04045, 0.5, 1.0]).round(9).tolist()
     [0.0, 0.003130807, 0.214041140, 1.0]
     """
-    _cctf_name(function)
-    x = _float(value, "value")
-    return _result(_decode(np.atleast_1d(x)).reshape(x.shape))
+    return _apply_cctf(_decode, value, function)
 
 
 # --- sRGB <-> XYZ -----------------------------------------------------------------------
@@ -387,8 +408,7 @@ def sRGB_to_XYZ(
         sRGB values in [0, 1] (integers are taken as numbers, not scaled).
     illuminant : (2,) array_like, optional
         xy of the white the XYZ values are adapted to. Default D65.
-    chromatic_adaptation_transform : {"CAT02", "Bradford", "Von Kries", \
-"XYZ Scaling"} or None, optional
+    %(transform)s
         The Von Kries-type transform from the sRGB white (D65) to `illuminant`,
         case-insensitive; None skips the adaptation.
     apply_cctf_decoding : bool, optional
@@ -418,8 +438,7 @@ def sRGB_to_XYZ(
     >>> sRGB_to_XYZ([1.0, 1.0, 1.0]).round(6).tolist()
     [0.9505, 1.0, 1.089]
     """
-    src = _float(RGB, "RGB", 3)
-    rgb = _rows(src)
+    src, rgb = _pixels(RGB, "RGB")
     transform = _transform(chromatic_adaptation_transform)
     target = _illuminant(illuminant)
     if apply_cctf_decoding:
@@ -444,8 +463,7 @@ def XYZ_to_sRGB(
         XYZ with Y of white = 1.
     illuminant : (2,) array_like, optional
         xy of the white of `XYZ`. Default D65.
-    chromatic_adaptation_transform : {"CAT02", "Bradford", "Von Kries", \
-"XYZ Scaling"} or None, optional
+    %(transform)s
         The transform from `illuminant` to the sRGB white; None skips it.
     apply_cctf_encoding : bool, optional
         Encode with the sRGB transfer function (default), or return linear RGB.
@@ -472,8 +490,7 @@ def XYZ_to_sRGB(
     >>> XYZ_to_sRGB([0.9505, 1.0, 1.089]).round(4).tolist()
     [1.0, 1.0, 1.0]
     """
-    src = _float(XYZ, "XYZ", 3)
-    xyz = _rows(src)
+    src, xyz = _pixels(XYZ, "XYZ")
     transform = _transform(chromatic_adaptation_transform)
     source = _illuminant(illuminant)
     if transform is not None:
@@ -500,9 +517,7 @@ def XYZ_to_Lab(XYZ: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
     Parameters
     ----------
     XYZ : (..., 3) array_like of any real dtype
-        XYZ with Y of white = 1.
-    illuminant : (2,) array_like, optional
-        xy of the reference white. Default D65.
+        XYZ with Y of white = 1.%(illuminant)s
 
     Returns
     -------
@@ -523,10 +538,9 @@ def XYZ_to_Lab(XYZ: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
     >>> XYZ_to_Lab([0.20654008, 0.12197225, 0.05136952]).round(6).tolist()
     [41.527875, 52.638583, 26.923179]
     """
-    src = _float(XYZ, "XYZ", 3)
-    xyz = _rows(src)
+    src, xyz = _pixels(XYZ, "XYZ")
     t = xyz / _white(_illuminant(illuminant))
-    fx, fy, fz = (_f(t[..., i]) for i in range(3))
+    fx, fy, fz = (_f(c) for c in _channels(t))
     with np.errstate(invalid="ignore"):  # inf - inf for infinite input
         lab = np.stack([116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)], axis=-1)
     return _unrows(lab, src)
@@ -538,9 +552,7 @@ def Lab_to_XYZ(Lab: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
     Parameters
     ----------
     Lab : (..., 3) array_like of any real dtype
-        L* in 0..100.
-    illuminant : (2,) array_like, optional
-        xy of the reference white. Default D65.
+        L* in 0..100.%(illuminant)s
 
     Returns
     -------
@@ -556,8 +568,7 @@ def Lab_to_XYZ(Lab: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
     >>> Lab_to_XYZ([100.0, 0.0, 0.0]).round(6).tolist()
     [0.950456, 1.0, 1.089058]
     """
-    src = _float(Lab, "Lab", 3)
-    lab = _rows(src)
+    src, lab = _pixels(Lab, "Lab")
     white = _white(_illuminant(illuminant))
     with np.errstate(invalid="ignore"):  # inf - inf for infinite input
         fy = (lab[..., 0] + 16) / 116
@@ -569,9 +580,11 @@ def Lab_to_XYZ(Lab: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
     return _unrows(out, src)
 
 
-def _uv_white(white: NDArray) -> tuple[float, float]:
+def _luv_white(illuminant: ArrayLike) -> tuple[NDArray[np.float64], float, float]:
+    """The white XYZ of `illuminant` and its chromaticity (u'n, v'n)."""
+    white = _white(_illuminant(illuminant))
     d = white[0] + 15 * white[1] + 3 * white[2]
-    return 4 * (white[0] / d), 9 * (white[1] / d)
+    return white, 4 * (white[0] / d), 9 * (white[1] / d)
 
 
 def XYZ_to_Luv(XYZ: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float64]:
@@ -580,9 +593,7 @@ def XYZ_to_Luv(XYZ: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
     Parameters
     ----------
     XYZ : (..., 3) array_like of any real dtype
-        XYZ with Y of white = 1.
-    illuminant : (2,) array_like, optional
-        xy of the reference white. Default D65.
+        XYZ with Y of white = 1.%(illuminant)s
 
     Returns
     -------
@@ -601,11 +612,9 @@ def XYZ_to_Luv(XYZ: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
     >>> XYZ_to_Luv([0.20654008, 0.12197225, 0.05136952]).round(6).tolist()
     [41.527875, 96.836261, 17.752101]
     """
-    src = _float(XYZ, "XYZ", 3)
-    xyz = _rows(src)
-    white = _white(_illuminant(illuminant))
-    un, vn = _uv_white(white)
-    x, y, z = xyz[..., 0], xyz[..., 1], xyz[..., 2]
+    src, xyz = _pixels(XYZ, "XYZ")
+    white, un, vn = _luv_white(illuminant)
+    x, y, z = _channels(xyz)
     with np.errstate(invalid="ignore"):  # inf - inf and inf * 0 for non-finite input
         lightness = 116 * _f(y / white[1]) - 16
         d = x + 15 * y + 3 * z
@@ -620,9 +629,7 @@ def Luv_to_XYZ(Luv: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
     Parameters
     ----------
     Luv : (..., 3) array_like of any real dtype
-        L* in 0..100.
-    illuminant : (2,) array_like, optional
-        xy of the reference white. Default D65.
+        L* in 0..100.%(illuminant)s
 
     Returns
     -------
@@ -640,11 +647,9 @@ def Luv_to_XYZ(Luv: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
     >>> Luv_to_XYZ([41.52787, 96.836256, 17.758823]).round(6).tolist()
     [0.206535, 0.121972, 0.051353]
     """
-    src = _float(Luv, "Luv", 3)
-    luv = _rows(src)
-    white = _white(_illuminant(illuminant))
-    un, vn = _uv_white(white)
-    lightness, u, v = luv[..., 0], luv[..., 1], luv[..., 2]
+    src, luv = _pixels(Luv, "Luv")
+    white, un, vn = _luv_white(illuminant)
+    lightness, u, v = _channels(luv)
     y = _f_inverse((lightness + 16) / 116, white[1])
     with np.errstate(invalid="ignore"):  # inf - inf for non-finite input
         a = (1 / 3) * (52 * _safe_divide(lightness, u + 13 * lightness * un) - 1)
@@ -658,22 +663,24 @@ def Luv_to_XYZ(Luv: ArrayLike, illuminant: ArrayLike = _D65) -> NDArray[np.float
 # --- HSV and HSL -----------------------------------------------------------------------
 
 
+def _wrap(h: NDArray) -> NDArray[np.float64]:
+    """`h` wrapped once into [0, 1]."""
+    h = np.where(h < 0, h + 1, h)
+    return np.where(h > 1, h - 1, h)
+
+
 def _hue(rgb: NDArray, vmax: NDArray, delta: NDArray) -> NDArray[np.float64]:
     """Hue in [0, 1]: where channels tie for the maximum, blue wins, then green."""
-    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    r, g, b = _channels(rgb)
     with np.errstate(invalid="ignore"):
         half = delta / 2
-        dr = _safe_divide((vmax - r) / 6 + half, delta)
-        dg = _safe_divide((vmax - g) / 6 + half, delta)
-        db = _safe_divide((vmax - b) / 6 + half, delta)
+        dr, dg, db = (_safe_divide((vmax - c) / 6 + half, delta) for c in (r, g, b))
     h = np.where(
         b == vmax,
         (2 / 3) + dg - dr,
         np.where(g == vmax, (1 / 3) + dr - db, np.where(r == vmax, db - dg, 0.0)),
     )
-    h = np.where(h < 0, h + 1, h)
-    h = np.where(h > 1, h - 1, h)
-    return np.where(delta == 0, 0.0, h)
+    return np.where(delta == 0, 0.0, _wrap(h))
 
 
 def _extremes(rgb: NDArray) -> tuple[NDArray, NDArray, NDArray]:
@@ -709,8 +716,7 @@ def RGB_to_HSV(RGB: ArrayLike) -> NDArray[np.float64]:
     >>> RGB_to_HSV([0.45620519, 0.03081071, 0.04091952]).round(6).tolist()
     [0.996039, 0.932463, 0.456205]
     """
-    src = _float(RGB, "RGB", 3)
-    rgb = _rows(src)
+    src, rgb = _pixels(RGB, "RGB")
     vmax, _, delta = _extremes(rgb)
     out = np.stack([_hue(rgb, vmax, delta), _safe_divide(delta, vmax), vmax], axis=-1)
     return _unrows(out, src)
@@ -738,8 +744,7 @@ def RGB_to_HSL(RGB: ArrayLike) -> NDArray[np.float64]:
     >>> RGB_to_HSL([0.45620519, 0.03081071, 0.04091952]).round(6).tolist()
     [0.996039, 0.873471, 0.243508]
     """
-    src = _float(RGB, "RGB", 3)
-    rgb = _rows(src)
+    src, rgb = _pixels(RGB, "RGB")
     vmax, vmin, delta = _extremes(rgb)
     with np.errstate(invalid="ignore"):
         light = (vmax + vmin) / 2
@@ -785,9 +790,8 @@ def HSV_to_RGB(HSV: ArrayLike) -> NDArray[np.float64]:
     >>> HSV_to_RGB([0.99603944, 0.93246304, 0.45620519]).round(6).tolist()
     [0.456205, 0.030811, 0.04092]
     """
-    src = _float(HSV, "HSV", 3)
-    hsv = _rows(src)
-    hue, s, v = hsv[..., 0], hsv[..., 1], hsv[..., 2]
+    src, hsv = _pixels(HSV, "HSV")
+    hue, s, v = _channels(hsv)
     with np.errstate(invalid="ignore"):
         h = hue * 6
         h = np.where(h == 6, 0.0, h)
@@ -800,11 +804,6 @@ def HSV_to_RGB(HSV: ArrayLike) -> NDArray[np.float64]:
     g = np.choose(sector, [low, v, v, k, j, j])
     b = np.choose(sector, [j, j, low, v, v, k])
     return _unrows(np.stack([r, g, b], axis=-1), src)
-
-
-def _wrap(h: NDArray) -> NDArray[np.float64]:
-    h = np.where(h < 0, h + 1, h)
-    return np.where(h > 1, h - 1, h)
 
 
 def HSL_to_RGB(HSL: ArrayLike) -> NDArray[np.float64]:
@@ -835,9 +834,8 @@ def HSL_to_RGB(HSL: ArrayLike) -> NDArray[np.float64]:
     >>> HSL_to_RGB([0.99603944, 0.87347118, 0.24350795]).round(6).tolist()
     [0.456205, 0.030811, 0.04092]
     """
-    src = _float(HSL, "HSL", 3)
-    hsl = _rows(src)
-    hue, s, light = hsl[..., 0], hsl[..., 1], hsl[..., 2]
+    src, hsl = _pixels(HSL, "HSL")
+    hue, s, light = _channels(hsl)
     with np.errstate(invalid="ignore"):
         v2 = np.where(light < 0.5, light * (1 + s), (light + s) - (s * light))
         v1 = 2 * light - v2
@@ -938,9 +936,7 @@ def RGB_to_YCbCr(
     out_int : bool, optional
         Integer code values, rounded half away from zero, as int64.
     clamp_int : bool, optional
-        With `out_int`, clip to [0, 2**out_bits - 1] (default).
-    **kwargs
-        Accepted and ignored, as colour-science does.
+        With `out_int`, clip to [0, 2**out_bits - 1] (default).%(kwargs)s
 
     Returns
     -------
@@ -963,15 +959,14 @@ def RGB_to_YCbCr(
     >>> RGB_to_YCbCr([1.0, 0.0, 0.0], out_int=True).tolist()
     [63, 102, 240]
     """
-    src = _float(RGB, "RGB", 3)
-    rgb = _rows(src)
+    src, rgb = _pixels(RGB, "RGB")
     kr, kb = _weights(K)
     y0, y1, _, _ = _ranges(_bits(in_bits, "in_bits"), bool(in_legal), bool(in_int))
     bits = _bits(out_bits, "out_bits")
     o_y0, o_y1, o_c0, o_c1 = _ranges(bits, bool(out_legal), bool(out_int))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         x = (rgb - y0) * (1 / (y1 - y0))
-        r, g, b = x[..., 0], x[..., 1], x[..., 2]
+        r, g, b = _channels(x)
         y = kr * r + (1 - kr - kb) * g + kb * b
         cb = 0.5 * (b - y) / (1 - kb)
         cr = 0.5 * (r - y) / (1 - kr)
@@ -1008,9 +1003,7 @@ def YCbCr_to_RGB(
     out_bits, out_legal, out_int : int, bool, bool, optional
         Encoding of the output; default 10-bit full range, float.
     clamp_int : bool, optional
-        With `out_int`, clip to [0, 2**out_bits - 1].
-    **kwargs
-        Accepted and ignored.
+        With `out_int`, clip to [0, 2**out_bits - 1].%(kwargs)s
 
     Returns
     -------
@@ -1029,8 +1022,7 @@ def YCbCr_to_RGB(
     >>> YCbCr_to_RGB([63, 102, 240], in_int=True, out_bits=8, out_int=True).tolist()
     [255, 1, 0]
     """
-    src = _float(YCbCr, "YCbCr", 3)
-    ycc = _rows(src)
+    src, ycc = _pixels(YCbCr, "YCbCr")
     kr, kb = _weights(K)
     i_y0, i_y1, i_c0, i_c1 = _ranges(_bits(in_bits, "in_bits"), bool(in_legal), bool(in_int))
     bits = _bits(out_bits, "out_bits")
@@ -1067,8 +1059,7 @@ def RGB_to_CMY(RGB: ArrayLike) -> NDArray[np.float64]:
     >>> RGB_to_CMY([0.45620519, 0.03081071, 0.04091952]).round(8).tolist()
     [0.54379481, 0.96918929, 0.95908048]
     """
-    with np.errstate(invalid="ignore", over="ignore"):
-        return rgb_to_cmy(_float(RGB, "RGB", 3))
+    return _core(rgb_to_cmy, RGB, "RGB", 3)
 
 
 def CMY_to_RGB(CMY: ArrayLike) -> NDArray[np.float64]:
@@ -1087,8 +1078,7 @@ def CMY_to_RGB(CMY: ArrayLike) -> NDArray[np.float64]:
     >>> CMY_to_RGB([0.54379481, 0.96918929, 0.95908048]).round(8).tolist()
     [0.45620519, 0.03081071, 0.04091952]
     """
-    with np.errstate(invalid="ignore", over="ignore"):
-        return rgb_to_cmy(_float(CMY, "CMY", 3))
+    return _core(rgb_to_cmy, CMY, "CMY", 3)
 
 
 def CMY_to_CMYK(CMY: ArrayLike) -> NDArray[np.float64]:
@@ -1115,11 +1105,10 @@ def CMY_to_CMYK(CMY: ArrayLike) -> NDArray[np.float64]:
     >>> CMY_to_CMYK([0.5, 0.75, 0.9]).round(6).tolist()
     [0.0, 0.5, 0.8, 0.5]
     """
-    src = _float(CMY, "CMY", 3)
-    cmy = _rows(src)
+    src, cmy = _pixels(CMY, "CMY")
     k = np.ones(cmy.shape[:-1])
-    for i in range(3):
-        k = np.where(cmy[..., i] < k, cmy[..., i], k)
+    for channel in _channels(cmy):
+        k = np.where(channel < k, channel, k)
     with np.errstate(divide="ignore", invalid="ignore"):
         rest = (cmy - k[..., None]) / (1 - k[..., None])
     rest = np.where((k == 1)[..., None], 0.0, rest)
@@ -1142,8 +1131,7 @@ def CMYK_to_CMY(CMYK: ArrayLike) -> NDArray[np.float64]:
     >>> CMYK_to_CMY([0.0, 0.5, 0.8, 0.5]).round(6).tolist()
     [0.5, 0.75, 0.9]
     """
-    with np.errstate(invalid="ignore", over="ignore"):  # inf * 0 for non-finite input
-        return cmyk_to_cmy(_float(CMYK, "CMYK", 4))
+    return _core(cmyk_to_cmy, CMYK, "CMYK", 4)
 
 
 # --- colour difference -----------------------------------------------------------------
@@ -1201,3 +1189,18 @@ def delta_E(a: ArrayLike, b: ArrayLike, method: str = "CIE 2000", **kwargs: Any)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # NaN/inf input
         out = delta_e(_float(a, "a", 3), _float(b, "b", 3), method=canonical)
     return _result(np.asarray(out))
+
+
+fill_docs(
+    _DOCS,
+    cctf_encoding,
+    cctf_decoding,
+    sRGB_to_XYZ,
+    XYZ_to_sRGB,
+    XYZ_to_Lab,
+    Lab_to_XYZ,
+    XYZ_to_Luv,
+    Luv_to_XYZ,
+    RGB_to_YCbCr,
+    YCbCr_to_RGB,
+)
