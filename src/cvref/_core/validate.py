@@ -135,6 +135,14 @@ def check_image(
     return arr
 
 
+def check_image_shape(shape: object, name: str) -> tuple[int, int]:
+    """`shape` as (rows, cols) of positive integers; a ShapeError naming `name` otherwise."""
+    arr = check_array(shape, name, ndim=1)
+    if arr.shape != (2,) or arr.dtype.kind not in "iu" or np.any(arr < 1):
+        raise ShapeError(f"{name} must be (rows, cols) of positive integers, got {shape!r}")
+    return int(arr[0]), int(arr[1])
+
+
 def check_same_shape(a: NDArray, b: NDArray, names: tuple[str, str]) -> None:
     """Raise ShapeError unless `a` and `b` have the same shape."""
     if a.shape != b.shape:

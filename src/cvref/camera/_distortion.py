@@ -9,8 +9,16 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.errors import DegenerateInputError, ShapeError
-from cvref._core.validate import check_array, check_image, check_matrix, check_points, check_real
+from cvref._core.validate import (
+    check_array,
+    check_image,
+    check_image_shape,
+    check_matrix,
+    check_points,
+    check_real,
+)
 from cvref.camera._rotation import check_rotation
+from cvref.geometry._warp import remap
 
 __all__ = [
     "DISTORTION_ORDER",
@@ -383,13 +391,6 @@ def undistort_points(
     return np.stack([x, y], axis=-1) if k is None else _normalised_to_pixels(x, y, k)
 
 
-def _shape(shape: object) -> tuple[int, int]:
-    arr = check_array(shape, "shape", ndim=1)
-    if arr.shape != (2,) or arr.dtype.kind not in "iu" or np.any(arr < 1):
-        raise ShapeError(f"shape must be (rows, cols) of positive integers, got {shape!r}")
-    return int(arr[0]), int(arr[1])
-
-
 def undistortion_maps(
     camera_matrix: ArrayLike,
     coefficients: ArrayLike | None,
@@ -437,7 +438,7 @@ def undistortion_maps(
     """
     k = check_camera_matrix(camera_matrix)
     d = distortion_coefficients(coefficients)
-    rows, cols = _shape(shape)
+    rows, cols = check_image_shape(shape, "shape")
     kn = k
     if new_camera_matrix is not None:
         kn = check_camera_matrix(new_camera_matrix, "new_camera_matrix")
@@ -489,8 +490,6 @@ def undistort_image(
     >>> undistort_image(img, np.eye(3), None).tolist()
     [[0, 1, 2], [3, 4, 5]]
     """
-    from cvref.geometry import remap
-
     img = check_image(image)
     map_x, map_y = undistortion_maps(
         camera_matrix, coefficients, img.shape[:2], new_camera_matrix=new_camera_matrix

@@ -8,7 +8,13 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.errors import ShapeError
-from cvref._core.validate import check_array, check_choice, check_image, check_real
+from cvref._core.validate import (
+    check_array,
+    check_choice,
+    check_image,
+    check_image_shape,
+    check_real,
+)
 from cvref.geometry import _sampling as sm
 
 __all__ = ["RESIZE_METHODS", "resize"]
@@ -57,12 +63,7 @@ def _size_and_scale(
     if (output_shape is None) == (scale is None):
         raise ValueError("give exactly one of output_shape and scale")
     if output_shape is not None:
-        shp = check_array(output_shape, "output_shape", ndim=1)
-        if shp.shape != (2,) or shp.dtype.kind not in "iu" or np.any(shp < 1):
-            raise ShapeError(
-                f"output_shape must be (rows, cols) of positive integers, got {output_shape!r}"
-            )
-        r, c = int(shp[0]), int(shp[1])
+        r, c = check_image_shape(output_shape, "output_shape")
         return (r, c), (rows / r, cols / c)
     arr = check_array(scale, "scale", ndim=(0, 1))
     if arr.ndim == 1 and arr.shape != (2,):

@@ -2,13 +2,21 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.docs import fill_docs
 from cvref._core.errors import ShapeError
-from cvref._core.validate import check_array, check_choice, check_image, check_matrix, check_real
+from cvref._core.validate import (
+    check_array,
+    check_choice,
+    check_image,
+    check_image_shape,
+    check_matrix,
+    check_real,
+)
 from cvref.geometry import _sampling as sm
 from cvref.geometry._transforms import Transform
 
@@ -40,20 +48,52 @@ _NOTES = """
     destination's current value, from `out`; a pixel whose taps are all outside
     is left as it is). Integer results are rounded half to even and saturated;
     float results are rounded once from float64. The output is computed in bands
-    of about 16k pixels, so the extra memory is bounded whatever the image size.
-"""
+    of about 16k pixels, so the extra memory is bounded whatever the image size."""
 
 
-def _output(image: NDArray, output_shape: object, out: NDArray | None, border: str) -> NDArray:
+_SAMPLING = """
+    interpolation : {"bilinear", "nearest", "bicubic", "lanczos4"}
+        See Notes.
+    border : {"constant", "replicate", "reflect", "reflect101", "wrap", "transparent"}
+        How taps outside the source are filled ("reflect-101" is an alias).
+    border_value : float or sequence of float
+        Constant border: one number for every channel, or one per channel (in
+        the image's units, rounded half to even and saturated for integers).
+    cubic_a : float
+        The parameter a of the bicubic kernel: -0.75 (OpenCV), -0.5 (Catmull-Rom)."""
+
+_OUT = """
+    out : ndarray, optional
+        Destination (shape (rows, cols[, C]), dtype of `image`), written and
+        returned; with ``border="transparent"`` its pixels are kept where the
+        source does not reach. Default: a new zero-filled array."""
+
+_OUTPUT_SHAPE = """
+    output_shape : (rows, cols), optional
+        Size of the result; default the size of `out`, else of `image`."""
+
+_MATRIX_CONVENTIONS = """
+    half_pixel : bool
+        Whether `matrix` uses the half-pixel convention (pixel centres at
+        (c + 1/2, r + 1/2), as in the pixel-area model) instead of integer centres.
+    inverse : bool
+        Whether `matrix` maps destination to source."""
+
+#: Docs shared by the three docstrings below, filled in at the end of the module.
+_PARAMS = {
+    "warp_options": _OUTPUT_SHAPE + _SAMPLING + _MATRIX_CONVENTIONS + _OUT,
+    "sampling": _SAMPLING,
+    "out": _OUT,
+    "returns": "(rows, cols) or (rows, cols, C) ndarray, dtype of `image`",
+    "notes": _NOTES,
+}
+
+
+def _output(image: NDArray, output_shape: object, out: NDArray | None) -> NDArray:
     if output_shape is None:
         shape = image.shape[:2] if out is None else out.shape[:2]
     else:
-        shp = check_array(output_shape, "output_shape", ndim=1)
-        if shp.shape != (2,) or shp.dtype.kind not in "iu" or np.any(shp < 1):
-            raise ShapeError(
-                f"output_shape must be (rows, cols) of positive integers, got {output_shape!r}"
-            )
-        shape = (int(shp[0]), int(shp[1]))
+        shape = check_image_shape(output_shape, "output_shape")
     full = (*shape, *image.shape[2:])
     if out is None:
         return np.zeros(full, image.dtype)
@@ -63,18 +103,14 @@ def _output(image: NDArray, output_shape: object, out: NDArray | None, border: s
     return out
 
 
-def _options(interpolation: str, border: object, cubic_a: float) -> tuple[str, str, float]:
+def _set_up(
+    image: ArrayLike, interpolation: str, border: object, cubic_a: float
+) -> tuple[NDArray, str, Callable[..., object]]:
+    """The checked image, the canonical border name and the sampler of the options."""
+    img = check_image(image)
     interp = check_choice(interpolation, "interpolation", sm.INTERPOLATIONS)
-    return interp, sm.check_border(border), check_real(cubic_a, "cubic_a")
-
-
-def _matrix(matrix: object, shapes: Sequence[tuple[int, int]]) -> NDArray[np.float64]:
-    if isinstance(matrix, Transform):
-        matrix = matrix.matrix
-    m = check_matrix(matrix, "matrix", shapes=shapes)  # type: ignore[arg-type]
-    if m.shape == (2, 3):
-        m = np.vstack([m, [0.0, 0.0, 1.0]])
-    return m
+    bord = sm.check_border(border)
+    return img, bord, sm.kernel(interp, check_real(cubic_a, "cubic_a"))
 
 
 def _half_pixel(m: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -84,11 +120,41 @@ def _half_pixel(m: NDArray[np.float64]) -> NDArray[np.float64]:
     return back @ m @ shift
 
 
-def _dst_to_src(m: NDArray[np.float64], inverse: bool) -> NDArray[np.float64]:
+def _source_map(
+    matrix: object,
+    shapes: Sequence[tuple[int, int]],
+    *,
+    affine: bool,
+    half_pixel: bool,
+    inverse: bool,
+) -> NDArray[np.float64]:
+    """The checked 3x3 map from destination to source pixels (integer pixel centres)."""
+    if isinstance(matrix, Transform):
+        matrix = matrix.matrix
+    m = check_matrix(matrix, "matrix", shapes=shapes)  # type: ignore[arg-type]
+    if m.shape == (2, 3):
+        m = np.vstack([m, [0.0, 0.0, 1.0]])
+    if affine and not np.all(m[2] == (0.0, 0.0, 1.0)):
+        raise ValueError(
+            f"matrix must be affine (last row 0, 0, 1), got last row {m[2].tolist()}; "
+            "use warp_perspective for a projective matrix"
+        )
+    if half_pixel:
+        m = _half_pixel(m)
     if inverse:
         return m
     check_matrix(m, "matrix", invertible=True)
     return np.linalg.inv(m)
+
+
+def _row_terms(
+    inv: NDArray[np.float64], shape: tuple[int, ...]
+) -> tuple[list[NDArray], list[NDArray]]:
+    """Per row i of `inv`: ``a_i0 x`` (over the columns) and ``a_i1 y + a_i2`` (over the rows)."""
+    rows, cols = shape[:2]
+    xs = np.arange(cols, dtype=np.float64)
+    ys = np.arange(rows, dtype=np.float64)[:, None]
+    return [row[0] * xs for row in inv], [row[1] * ys + row[2] for row in inv]
 
 
 def warp_affine(
@@ -113,31 +179,11 @@ def warp_affine(
     matrix : (2, 3) or (3, 3) array_like, or Transform
         Maps source (x, y, 1)^T to destination; a 3x3 must have the last row
         (0, 0, 1) (use :func:`warp_perspective` otherwise). With ``inverse=True``
-        it maps destination to source instead and is used as given.
-    output_shape : (rows, cols), optional
-        Size of the result; default the size of `out`, else of `image`.
-    interpolation : {"bilinear", "nearest", "bicubic", "lanczos4"}
-        See Notes.
-    border : {"constant", "replicate", "reflect", "reflect101", "wrap", "transparent"}
-        How taps outside the source are filled ("reflect-101" is an alias).
-    border_value : float or sequence of float
-        Constant border: one number for every channel, or one per channel (in
-        the image's units, rounded half to even and saturated for integers).
-    cubic_a : float
-        The parameter a of the bicubic kernel: -0.75 (OpenCV), -0.5 (Catmull-Rom).
-    half_pixel : bool
-        Whether `matrix` uses the half-pixel convention (pixel centres at
-        (c + 1/2, r + 1/2), as in the pixel-area model) instead of integer centres.
-    inverse : bool
-        Whether `matrix` maps destination to source.
-    out : ndarray, optional
-        Destination (shape (rows, cols[, C]), dtype of `image`), written and
-        returned; with ``border="transparent"`` its pixels are kept where the
-        source does not reach. Default: a new zero-filled array.
+        it maps destination to source instead and is used as given.%(warp_options)s
 
     Returns
     -------
-    (rows, cols) or (rows, cols, C) ndarray, dtype of `image`
+    %(returns)s
 
     Raises
     ------
@@ -154,8 +200,7 @@ def warp_affine(
     -----
     The source position of destination pixel (x, y) is ``(sx, sy) = A (x, y, 1)^T``
     with A = M^-1 (float64 ``numpy.linalg.inv``), evaluated as
-    ``sx = a00 x + (a01 y + a02)``, ``sy = a10 x + (a11 y + a12)``.
-    {notes}
+    ``sx = a00 x + (a01 y + a02)``, ``sy = a10 x + (a11 y + a12)``.%(notes)s
     Differences: ``cv2.warpAffine`` (`cvref.compat.opencv.warpAffine`) computes
     the positions in float32 from a float32-rounded inverse and blends in float32,
     and by default runs Intel IPP; with IPP off, uint8 bilinear results agree to
@@ -179,32 +224,19 @@ def warp_affine(
     >>> warp_affine(img, [[1, 0, 0.5], [0, 1, 0]], border="replicate").tolist()
     [[0, 0, 2, 2], [4, 4, 6, 6], [8, 8, 10, 10]]
     """
-    img = check_image(image)
-    interp, bord, a = _options(interpolation, border, cubic_a)
-    m = _matrix(matrix, ((2, 3), (3, 3)))
-    if not np.all(m[2] == (0.0, 0.0, 1.0)):
-        raise ValueError(
-            f"matrix must be affine (last row 0, 0, 1), got last row {m[2].tolist()}; "
-            "use warp_perspective for a projective matrix"
-        )
-    if half_pixel:
-        m = _half_pixel(m)
-    inv = _dst_to_src(m, inverse)
-    dst = _output(img, output_shape, out, bord)
-    rows, cols = dst.shape[:2]
-    xs = np.arange(cols, dtype=np.float64)
-    ys = np.arange(rows, dtype=np.float64)[:, None]
-    ax, ay = inv[0, 0] * xs, inv[1, 0] * xs
-    bx, by = inv[0, 1] * ys + inv[0, 2], inv[1, 1] * ys + inv[1, 2]
+    img, bord, sampler = _set_up(image, interpolation, border, cubic_a)
+    inv = _source_map(matrix, ((2, 3), (3, 3)), affine=True, half_pixel=half_pixel, inverse=inverse)
+    dst = _output(img, output_shape, out)
+    (ax, ay), (bx, by) = _row_terms(inv[:2], dst.shape)
 
     def coords(r0: int, r1: int, sx: NDArray, sy: NDArray) -> None:
         np.add(ax, bx[r0:r1], out=sx)
         np.add(ay, by[r0:r1], out=sy)
 
+    rows, cols = dst.shape[:2]
     corners = np.abs(inv[:2, :2]) @ np.array([cols, rows]) + np.abs(inv[:2, 2])
     checked = not bool(np.all(corners < sm.LIMIT))
-    src = sm.Source(img, bord, border_value)
-    return sm.pull(src, coords, dst, sm.kernel(interp, a), checked=checked)
+    return sm.pull(sm.Source(img, bord, border_value), coords, dst, sampler, checked=checked)
 
 
 def warp_perspective(
@@ -228,13 +260,11 @@ def warp_perspective(
         Source image; any number of channels.
     matrix : (3, 3) array_like or Transform
         Maps source (x, y, 1)^T to destination, up to scale; with
-        ``inverse=True`` destination to source.
-    output_shape, interpolation, border, border_value, cubic_a, half_pixel, inverse, out
-        As in :func:`warp_affine`.
+        ``inverse=True`` destination to source.%(warp_options)s
 
     Returns
     -------
-    (rows, cols) or (rows, cols, C) ndarray, dtype of `image`
+    %(returns)s
 
     Raises
     ------
@@ -247,8 +277,7 @@ def warp_perspective(
     ``a_i0 x + (a_i1 y + a_i2)``, and ``(sx, sy) = (u / w, v / w)``. A destination
     pixel whose source point is at infinity (w = 0) samples nothing: it gets
     `border_value` (or is left unchanged with "transparent") whatever the border
-    mode; it is never mapped to 0.
-    {notes}
+    mode; it is never mapped to 0.%(notes)s
     Differences: ``cv2.warpPerspective`` divides in float32 (and runs IPP for
     bilinear by default); entry ``warp_perspective/opencv-*`` measures the size.
 
@@ -258,18 +287,10 @@ def warp_perspective(
     >>> warp_perspective(img, [[2, 0, 0], [0, 2, 0], [0, 0, 2]]).tolist()
     [[0, 1, 2, 3], [4, 5, 6, 7], [8, 9, 10, 11]]
     """
-    img = check_image(image)
-    interp, bord, a = _options(interpolation, border, cubic_a)
-    m = _matrix(matrix, ((3, 3),))
-    if half_pixel:
-        m = _half_pixel(m)
-    inv = _dst_to_src(m, inverse)
-    dst = _output(img, output_shape, out, bord)
-    rows, cols = dst.shape[:2]
-    xs = np.arange(cols, dtype=np.float64)
-    ys = np.arange(rows, dtype=np.float64)[:, None]
-    ax, ay, aw = inv[0, 0] * xs, inv[1, 0] * xs, inv[2, 0] * xs
-    bx, by, bw = (inv[i, 1] * ys + inv[i, 2] for i in range(3))
+    img, bord, sampler = _set_up(image, interpolation, border, cubic_a)
+    inv = _source_map(matrix, ((3, 3),), affine=False, half_pixel=half_pixel, inverse=inverse)
+    dst = _output(img, output_shape, out)
+    (ax, ay, aw), (bx, by, bw) = _row_terms(inv, dst.shape)
     buf = sm.Scratch()
 
     def coords(r0: int, r1: int, sx: NDArray, sy: NDArray) -> None:
@@ -281,8 +302,7 @@ def warp_perspective(
             np.divide(sx, w, out=sx)
             np.divide(sy, w, out=sy)
 
-    src = sm.Source(img, bord, border_value)
-    return sm.pull(src, coords, dst, sm.kernel(interp, a), checked=True)
+    return sm.pull(sm.Source(img, bord, border_value), coords, dst, sampler, checked=True)
 
 
 def remap(
@@ -306,15 +326,13 @@ def remap(
     map_x, map_y : (rows, cols) array_like of float
         Source x (column) and y (row) of every destination pixel, used in float64.
         NaN or infinite entries mean "no source": the pixel gets `border_value`
-        (or is left unchanged with "transparent").
-    interpolation, border, border_value, cubic_a, out
-        As in :func:`warp_affine`.
+        (or is left unchanged with "transparent").%(sampling)s
     half_pixel : bool
-        Whether the maps use the half-pixel convention (0.5 is subtracted).
+        Whether the maps use the half-pixel convention (0.5 is subtracted).%(out)s
 
     Returns
     -------
-    (rows, cols) or (rows, cols, C) ndarray, dtype of `image`
+    %(returns)s
 
     Raises
     ------
@@ -325,8 +343,7 @@ def remap(
     -----
     This is the pull resampling that warp_affine and warp_perspective do with
     positions computed from a matrix; any distortion (lens undistortion, a
-    polar unwrap) is a pair of maps.
-    {notes}
+    polar unwrap) is a pair of maps.%(notes)s
     Differences: ``cv2.remap`` takes float32 maps (float64 maps are refused) and
     blends in float32; fixed-point maps (``cv2.convertMaps``) quantise positions
     to 1/32 pixel (`cvref.compat.opencv.remap`).
@@ -337,13 +354,12 @@ def remap(
     >>> remap(img, [[0.5, 1.0]], [[0.5, 0.0]]).tolist()
     [[15, 10]]
     """
-    img = check_image(image)
-    interp, bord, a = _options(interpolation, border, cubic_a)
+    img, bord, sampler = _set_up(image, interpolation, border, cubic_a)
     mx = check_array(map_x, "map_x", ndim=2)
     my = check_array(map_y, "map_y", ndim=2)
     if mx.shape != my.shape:
         raise ShapeError(f"map_x and map_y must have the same shape, got {mx.shape} and {my.shape}")
-    dst = _output(img, mx.shape, out, bord)
+    dst = _output(img, mx.shape, out)
     shift = 0.5 if half_pixel else 0.0
 
     def coords(r0: int, r1: int, sx: NDArray, sy: NDArray) -> None:
@@ -353,9 +369,7 @@ def remap(
             np.subtract(sx, shift, out=sx)
             np.subtract(sy, shift, out=sy)
 
-    src = sm.Source(img, bord, border_value)
-    return sm.pull(src, coords, dst, sm.kernel(interp, a), checked=True)
+    return sm.pull(sm.Source(img, bord, border_value), coords, dst, sampler, checked=True)
 
 
-for _f in (warp_affine, warp_perspective, remap):
-    _f.__doc__ = _f.__doc__.replace("    {notes}\n", _NOTES.lstrip("\n"))  # type: ignore[union-attr]
+fill_docs(_PARAMS, warp_affine, warp_perspective, remap)
