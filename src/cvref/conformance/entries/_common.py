@@ -1,4 +1,4 @@
-"""Case strategies shared by the entry modules."""
+"""Case strategies and entry factories shared by the entry modules."""
 
 from __future__ import annotations
 
@@ -7,10 +7,13 @@ from typing import Any
 
 from hypothesis import strategies as st
 
-from cvref.conformance._registry import Case
+from cvref.conformance._registry import Case, Entry
 from cvref.conformance.strategies import images
 
-__all__ = ["cases_of", "image_cases", "one_image"]
+__all__ = ["CV", "SK", "cases_of", "image_cases", "one_image", "opencv_entry"]
+
+CV = "cvref.compat.opencv."
+SK = "cvref.compat.skimage."
 
 
 def image_cases(
@@ -43,3 +46,9 @@ def cases_of(build: Callable[[], st.SearchStrategy[Case]]) -> Callable[[], st.Se
 def one_image(image: Any) -> Case:
     """Bench maker: the generated image as the only argument."""
     return Case((image,))
+
+
+def opencv_entry(name: str, cases: Any, **kw: Any) -> Entry:
+    """``cvref.compat.opencv.<name>`` against ``cv2.<name>``; `compat` defaults to `name`."""
+    kw.setdefault("compat", name)
+    return Entry(name, "opencv", CV + name, "cv2." + name, cases, **kw)

@@ -16,8 +16,8 @@ from hypothesis import strategies as st
 from cvref import camera as core
 from cvref.conformance._registry import Case, Entry, register
 from cvref.conformance._tiers import Close, Exact
+from cvref.conformance.entries._common import opencv_entry
 
-CV = "cvref.compat.opencv."
 _LENGTHS = (0, 4, 5, 8, 12, 14)
 _SEEDS = st.integers(0, 2**32 - 1)
 
@@ -226,13 +226,9 @@ def _cv_project_points(world: Any, rvec: Any, tvec: Any, k: Any, d: Any) -> np.n
 
 
 register(
-    Entry(
+    opencv_entry(
         "Rodrigues",
-        "opencv",
-        CV + "Rodrigues",
-        "cv2.Rodrigues",
         _rodrigues("vector", "matrix"),
-        compat="Rodrigues",
         tier=Close(rtol=1e-10, atol=1e-10),
         reason="vectors with angles 1e-4..10 rad and (scaled) rotation matrices 0.05..pi-0.05: "
         "matrix -> vector is bit-exact (cv::SVD's untouched-columns orthogonalisation, plain "
@@ -241,11 +237,8 @@ register(
         "analytically: measured max |d| 2e-12",
         examples=_RODRIGUES_EXAMPLES,
     ),
-    Entry(
+    opencv_entry(
         "Rodrigues",
-        "opencv",
-        CV + "Rodrigues",
-        "cv2.Rodrigues",
         _rodrigues("small"),
         variant="opencv-small-angle",
         tier=Exact(),
@@ -254,12 +247,10 @@ register(
         "OpenCV's exact operation order, which the compat follows (probed: the chain rule "
         "through (t, 1 / (2 s), theta) with s from |vee(R - R^T)| / 2, products summed left "
         "to right without FMA); 0 of 3000 probes differed",
+        compat=None,
     ),
-    Entry(
+    opencv_entry(
         "Rodrigues",
-        "opencv",
-        CV + "Rodrigues",
-        "cv2.Rodrigues",
         _rodrigues("pi"),
         variant="opencv-near-pi",
         tier=Exact(),
@@ -268,14 +259,11 @@ register(
         "this needs cv::SVD's result bit for bit; for columns orthogonal to 2e-15 that is "
         "the columns times 1 / |column| (probed on cv2.SVDecomp), which the compat uses "
         "(LAPACK's U V^T had left 2.7e-9 here, the spec's replica 2.4e-8)",
+        compat=None,
     ),
-    Entry(
+    opencv_entry(
         "projectPoints",
-        "opencv",
-        CV + "projectPoints",
-        "cv2.projectPoints",
         _project_cases,
-        compat="projectPoints",
         tier=Close(rtol=1e-10, atol=1e-10),
         reason="same model in float64 (every distortion length, matrix or vector rvec, "
         "aspectRatio); the Jacobian is taken by complex step, OpenCV's analytically, so "
@@ -292,47 +280,33 @@ register(
         reason="the core's to_camera_frame + distort_points with K's skew set to 0 (OpenCV "
         "ignores it) against cv2.projectPoints' points: float64 rounding only",
     ),
-    Entry(
+    opencv_entry(
         "undistortPoints",
-        "opencv",
-        CV + "undistortPoints",
-        "cv2.undistortPoints",
         lambda: _undistort_cases(False),
-        compat="undistortPoints",
         tier=Exact(),
         reason="OpenCV's 5-step fixed-point iteration with its operation order: reciprocal "
         "focal lengths, the inverse tilt as R^T P^-1 multiplied left to right, P R with "
         "plain sums (NumPy's matmul rounds otherwise in the last bit)",
     ),
-    Entry(
+    opencv_entry(
         "undistortPoints",
-        "opencv",
-        CV + "undistortPoints",
-        "cv2.undistortPoints",
         lambda: _undistort_cases(True),
         variant="opencv-criteria",
         tier=Exact(),
         reason="criteria with TERM_CRITERIA_EPS: the stop and the step-halving decisions "
         "compare a pixel re-projection error, so they need the last bits of every step; "
         "with OpenCV's evaluation order (see undistortPoints/opencv) they agree",
+        compat=None,
     ),
-    Entry(
+    opencv_entry(
         "undistortImagePoints",
-        "opencv",
-        CV + "undistortImagePoints",
-        "cv2.undistortImagePoints",
         lambda: _undistort_cases(False).map(lambda c: Case(c.args[:3], label=c.label)),
-        compat="undistortImagePoints",
         tier=Exact(),
         reason="undistortPoints with P = K (see undistortPoints/opencv)",
     ),
-    Entry(
+    opencv_entry(
         "initUndistortRectifyMap",
-        "opencv",
-        CV + "initUndistortRectifyMap",
-        "cv2.initUndistortRectifyMap",
         _map_cases,
-        compat="initUndistortRectifyMap",
         tier=Close(rtol=0, atol=1e-14),
         reason="integer (CV_16SC2) maps and every float32 map value away from 0 are "
         "identical (the last step is OpenCV's fused multiply-add); float32 values within "
@@ -340,21 +314,13 @@ register(
         "inverse (K' R)^-1, whose evaluation order is not reproduced. Measured: 0.012% of "
         "values, max |d| 6e-15, all without distortion and with a new camera matrix",
     ),
-    Entry(
+    opencv_entry(
         "undistort",
-        "opencv",
-        CV + "undistort",
-        "cv2.undistort",
         _image_cases,
-        compat="undistort",
     ),
-    Entry(
+    opencv_entry(
         "getOptimalNewCameraMatrix",
-        "opencv",
-        CV + "getOptimalNewCameraMatrix",
-        "cv2.getOptimalNewCameraMatrix",
         _optimal_cases,
-        compat="getOptimalNewCameraMatrix",
         examples=(
             *(
                 Case(
@@ -380,13 +346,9 @@ register(
             ),
         ),
     ),
-    Entry(
+    opencv_entry(
         "calibrationMatrixValues",
-        "opencv",
-        CV + "calibrationMatrixValues",
-        "cv2.calibrationMatrixValues",
         _calibration_cases,
-        compat="calibrationMatrixValues",
         examples=tuple(
             Case((_course_k(f), (512, 485), 8.8, 6.6), label=f"course {f:g} mm")
             for f in (16.0, 25.0, 55.0)

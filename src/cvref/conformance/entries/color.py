@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -10,9 +11,8 @@ from hypothesis import strategies as st
 from cvref import color as core
 from cvref.conformance._registry import Bench, Case, Entry, register
 from cvref.conformance._tiers import Close, Lsb
+from cvref.conformance.entries._common import CV
 from cvref.conformance.strategies import images
-
-CV = "cvref.compat.opencv."
 
 # code -> (source channels, source dtypes)
 _CODES: dict[int, tuple[int, tuple[str, ...]]] = {
@@ -124,6 +124,14 @@ def _rgb(dtypes: tuple[str, ...]) -> Any:
     return lambda: images(dtypes=dtypes, channels=(3,)).map(lambda i: Case((i,)))
 
 
+_RGB8 = _rgb(("uint8",))
+_RGB64 = _rgb(("float64",))
+#: float64 results that differ in the last bit (another order of the same operations)
+_LAST_BIT = Close(rtol=0, atol=4.5e-16)
+_RGB_BENCH = Bench(lambda i: Case((i,)), dtypes=("uint8", "float32"), channels=(3,))
+_FLOAT_BENCH = Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,))
+
+
 def _cv2_ycbcr(image: np.ndarray) -> np.ndarray:
     import cv2
 
@@ -201,12 +209,12 @@ register(
         "opencv",
         core.rgb_to_gray,
         lambda i: _cv2().cvtColor(i, _cv2().COLOR_RGB2GRAY),
-        _rgb(("uint8",)),
+        _RGB8,
         tier=Lsb(1, 0.005),
         reason="OpenCV weights with 15-bit fixed point (9798, 19235, 3735) / 2^15 and rounds half "
         "up; cvref uses the exact BT.601 weights in float64 and rounds half to even. Measured on "
         "all 2^24 8-bit colours: 0.137% differ, by one level",
-        bench=Bench(lambda i: Case((i,)), dtypes=("uint8", "float32"), channels=(3,)),
+        bench=_RGB_BENCH,
     ),
     Entry(
         "rgb_to_gray",
@@ -225,26 +233,21 @@ register(
         "opencv",
         core.rgb_to_ycbcr,
         _cv2_ycbcr,
-        _rgb(("uint8",)),
+        _RGB8,
         tier=Lsb(1, 0.2),
         reason="OpenCV's YCrCb uses chroma scales truncated to 0.713 and 0.564 (exact BT.601: "
         "0.71327, 0.56433), 14-bit fixed point and a rounded Y' inside the differences; cvref "
         "uses the exact coefficients in float64. Measured on all 2^24 colours: Y 0.19%, Cb 14%, "
         "Cr 18% of values differ, never by more than one level",
-        bench=Bench(
-            lambda i: Case((i,)),
-            dtypes=("uint8", "float32"),
-            channels=(3,),
-            reference=lambda i: _cv2().cvtColor(i, _cv2().COLOR_RGB2YCrCb),
-        ),
+        bench=replace(_RGB_BENCH, reference=lambda i: _cv2().cvtColor(i, _cv2().COLOR_RGB2YCrCb)),
     ),
     Entry(
         "rgb_to_gray",
         "skimage",
         lambda i: core.rgb_to_gray(i, weights=(0.2125, 0.7154, 0.0721)),
         _sk_gray,
-        _rgb(("float64",)),
-        tier=Close(rtol=0, atol=4.5e-16),
+        _RGB64,
+        tier=_LAST_BIT,
         reason="scikit-image's rgb2gray is a matrix product (0.2125, 0.7154, 0.0721) on the "
         "encoded values; cvref sums the three products in another order: last-bit differences "
         "(measured 2.2e-16)",
@@ -277,6 +280,11 @@ def _triples(lo: tuple[float, ...], hi: tuple[float, ...], count: int = 1) -> An
 _XYZ = _triples((0.0, 0.0, 0.0), (1.0, 1.05, 1.15))
 _LAB_PAIRS = _triples((0.0, -110.0, -110.0), (100.0, 110.0, 110.0), count=2)
 _D65_XY = np.array([0.3127, 0.3290])
+_PAIRS_BENCH = Bench(
+    lambda i: Case((i.reshape(-1, 3)[:100000], i.reshape(-1, 3)[::-1][:100000])),
+    dtypes=("float64",),
+    channels=(3,),
+)
 
 
 def _colour() -> Any:
@@ -301,7 +309,7 @@ register(
         tier=Close(rtol=0, atol=1e-12),
         reason="the same CIE formula and constants (216/24389, 24389/27) and the same white "
         "from (0.3127, 0.3290); operation order differs: measured 1.7e-13",
-        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
+        bench=_FLOAT_BENCH,
     ),
     Entry(
         "xyz_to_luv",
@@ -311,7 +319,7 @@ register(
         _XYZ,
         tier=Close(rtol=0, atol=1e-12),
         reason="same formula and white; operation order differs: measured 2.3e-13",
-        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
+        bench=_FLOAT_BENCH,
     ),
     Entry(
         "xyz_to_lab",
@@ -323,7 +331,7 @@ register(
         reason="scikit-image's white is (0.95047, 1, 1.08883) (given here too) but it uses the "
         "rounded constants 0.008856 and 7.787 instead of 216/24389 and 24389/27 / 116: a jump "
         "of up to 1.8e-4 in L*a*b* near the linear segment",
-        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
+        bench=_FLOAT_BENCH,
     ),
     Entry(
         "delta_e",
@@ -331,11 +339,7 @@ register(
         core.delta_e,
         lambda a, b: _colour().delta_E(a, b, method="CIE 2000"),
         _LAB_PAIRS,
-        bench=Bench(
-            lambda i: Case((i.reshape(-1, 3)[:100000], i.reshape(-1, 3)[::-1][:100000])),
-            dtypes=("float64",),
-            channels=(3,),
-        ),
+        bench=_PAIRS_BENCH,
     ),
     Entry(
         "delta_e",
@@ -353,11 +357,7 @@ register(
         _LAB_PAIRS,
         tier=Close(rtol=0, atol=1e-12),
         reason="CIEDE2000 in both, different operation order: measured 2.1e-13 (thorough profile)",
-        bench=Bench(
-            lambda i: Case((i.reshape(-1, 3)[:100000], i.reshape(-1, 3)[::-1][:100000])),
-            dtypes=("float64",),
-            channels=(3,),
-        ),
+        bench=_PAIRS_BENCH,
     ),
     Entry(
         "rgb_to_xyz",
@@ -369,7 +369,7 @@ register(
         reason="colour's sRGB_to_XYZ uses the 4-decimal IEC 61966-2-1 matrix (0.4124, 0.3576, "
         "...); cvref derives the matrix from the primaries and D65 to full precision. Bound: "
         "three entries rounded at the 4th decimal, 3 x 5e-5; measured 6.2e-5",
-        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
+        bench=_FLOAT_BENCH,
     ),
 )
 
@@ -381,54 +381,64 @@ def _cv2_code(name: str) -> Any:
     return lambda i: _cv2().cvtColor(i, getattr(_cv2(), name))
 
 
-register(
-    Entry(
-        "rgb_to_hsv",
+def _hexcone_entry(
+    op: str, candidate: Any, code: str, frac: float, turn: int, reason: str, **kw: Any
+) -> Entry:
+    """8-bit HSV or HLS against ``cv2.cvtColor(..., code)``: off by one level on `frac` of
+    the values, hue compared around a circle of `turn` levels."""
+    return Entry(
+        op,
         "opencv",
+        candidate,
+        _cv2_code(code),
+        _RGB8,
+        tier=Lsb(1, frac),
+        periodic=(0, turn),
+        reason=reason,
+        **kw,
+    )
+
+
+register(
+    _hexcone_entry(
+        "rgb_to_hsv",
         core.rgb_to_hsv,
-        _cv2_code("COLOR_RGB2HSV"),
-        _rgb(("uint8",)),
-        tier=Lsb(1, 0.02),
-        periodic=(0, 180),
+        "COLOR_RGB2HSV",
+        frac=0.02,
+        turn=180,
         reason="OpenCV's 8-bit HSV divides through fixed-point reciprocal tables; cvref rounds "
         "the exact hexcone values half to even (hue compared around its 180 circle). "
         "Measured on all 2^24 colours: 1.13% of values differ, by one level",
-        bench=Bench(lambda i: Case((i,)), dtypes=("uint8", "float32"), channels=(3,)),
+        bench=_RGB_BENCH,
     ),
-    Entry(
+    _hexcone_entry(
         "rgb_to_hsv",
-        "opencv",
         lambda i: core.rgb_to_hsv(i, hue_scale=256),
-        _cv2_code("COLOR_RGB2HSV_FULL"),
-        _rgb(("uint8",)),
+        "COLOR_RGB2HSV_FULL",
+        frac=0.02,
+        turn=256,
         variant="opencv-full",
-        tier=Lsb(1, 0.02),
-        periodic=(0, 256),
         reason="as rgb_to_hsv/opencv with OpenCV's 0..255 hue (256 to a turn); measured 0.94% "
         "of values differ, by one level",
     ),
-    Entry(
+    _hexcone_entry(
         "rgb_to_hls",
-        "opencv",
         core.rgb_to_hls,
-        _cv2_code("COLOR_RGB2HLS"),
-        _rgb(("uint8",)),
-        tier=Lsb(1, 0.1),
-        periodic=(0, 180),
+        "COLOR_RGB2HLS",
+        frac=0.1,
+        turn=180,
         reason="OpenCV's 8-bit HLS rounds float32 values (x * (1/255) through its float "
         "kernel), so exact ties such as an odd max + min fall either way; cvref rounds the "
         "exact values half to even. Measured on all 2^24 colours: 5.7% of values differ "
         "(lightness 16.5%), by one level",
     ),
-    Entry(
+    _hexcone_entry(
         "rgb_to_hls",
-        "opencv",
         lambda i: core.rgb_to_hls(i, hue_scale=256),
-        _cv2_code("COLOR_RGB2HLS_FULL"),
-        _rgb(("uint8",)),
+        "COLOR_RGB2HLS_FULL",
+        frac=0.3,
+        turn=256,
         variant="opencv-full",
-        tier=Lsb(1, 0.3),
-        periodic=(0, 256),
         reason="OpenCV routes 8-bit HLS_FULL through IPP, which rounds the lightness half up "
         "((max + min + 1) >> 1) where cvref rounds half to even: measured on all 2^24 "
         "colours, 24.9% of values differ (lightness 49%), never by more than one level",
@@ -438,9 +448,9 @@ register(
         "skimage",
         lambda i: core.rgb_to_hsv(i, hue_scale=1),
         lambda i: _skimage_color().rgb2hsv(i),
-        _rgb(("float64",)),
+        _RGB64,
         periodic=(0, 1.0),
-        tier=Close(rtol=0, atol=4.5e-16),
+        tier=_LAST_BIT,
         reason="the same hexcone in float64 with another operation order: measured 2.2e-16",
     ),
     Entry(
@@ -448,22 +458,22 @@ register(
         "skimage",
         lambda i: core.hsv_to_rgb(i, hue_scale=1),
         lambda i: _skimage_color().hsv2rgb(i),
-        _rgb(("float64",)),
-        tier=Close(rtol=0, atol=4.5e-16),
+        _RGB64,
+        tier=_LAST_BIT,
         reason="the same sector formula in float64, another operation order: measured 2.2e-16",
-        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
+        bench=_FLOAT_BENCH,
     ),
     Entry(
         "rgb_to_hls",
         "colour",
         lambda i: core.rgb_to_hls(i, hue_scale=1)[..., [0, 2, 1]],
         lambda i: _colour().RGB_to_HSL(i),
-        _rgb(("float64",)),
+        _RGB64,
         periodic=(0, 1.0),
-        tier=Close(rtol=0, atol=4.5e-16),
+        tier=_LAST_BIT,
         reason="colour's RGB_to_HSL is (H, S, L), compared after reordering ours; another "
         "operation order in float64: measured 3.3e-16",
-        bench=Bench(lambda i: Case((i,)), dtypes=("float32", "float64"), channels=(3,)),
+        bench=_FLOAT_BENCH,
     ),
 )
 

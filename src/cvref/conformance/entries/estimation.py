@@ -18,9 +18,8 @@ from hypothesis import strategies as st
 from cvref import estimation as core
 from cvref.conformance._registry import Bench, Case, Entry, register
 from cvref.conformance._tiers import Close, Exact, Lsb
+from cvref.conformance.entries._common import SK, opencv_entry
 
-CV = "cvref.compat.opencv."
-SK = "cvref.compat.skimage."
 _GRID = np.stack(np.meshgrid(np.linspace(0, 640, 5), np.linspace(0, 480, 5)), -1).reshape(-1, 2)
 
 
@@ -113,88 +112,74 @@ _MASK_REASON = (
     "profile"
 )
 
+
+def _refined_entry(
+    name: str, cases: Any, atol: float, what: str, size: str, more: str = "", **kw: Any
+) -> Entry:
+    """A robust estimator compared through its model and inlier mask (see `_MASK_REASON`)."""
+    reason = _MASK_REASON.format(what=what, size=size) + more
+    return opencv_entry(
+        name, cases, call=_model_and_mask, tier=Close(atol=atol), reason=reason, **kw
+    )
+
+
+def _points_bench(make: Any, reference: Any = None) -> Bench:
+    """Timing on float32 point sets built by `make` (the generated image is ignored)."""
+    return Bench(make, dtypes=("float32",), channels=(1,), reference=reference)
+
+
+_THRESHOLDS = st.sampled_from([3.0, 1.0, 5.0])
+
 register(
-    Entry(
+    _refined_entry(
         "estimateAffine2D",
-        "opencv",
-        CV + "estimateAffine2D",
-        "cv2.estimateAffine2D",
         _scene_cases(
-            "affine",
-            3,
-            ("exact", "noisy", "outliers"),
-            (8, 4),
-            ransacReprojThreshold=st.sampled_from([3.0, 1.0, 5.0]),
+            "affine", 3, ("exact", "noisy", "outliers"), (8, 4), ransacReprojThreshold=_THRESHOLDS
         ),
-        compat="estimateAffine2D",
-        call=_model_and_mask,
-        tier=Close(atol=2e-5),
-        reason=_MASK_REASON.format(
-            what="10 Levenberg-Marquardt iterations (a linear least-squares problem)",
-            size="9.9e-6 (1.1e-5 in 1500 further cases)",
-        ),
+        atol=2e-5,
+        what="10 Levenberg-Marquardt iterations (a linear least-squares problem)",
+        size="9.9e-6 (1.1e-5 in 1500 further cases)",
     ),
-    Entry(
+    _refined_entry(
         "estimateAffinePartial2D",
-        "opencv",
-        CV + "estimateAffinePartial2D",
-        "cv2.estimateAffinePartial2D",
         _scene_cases(
             "similarity",
             2,
             ("exact", "noisy", "outliers"),
             (8, 4),
-            ransacReprojThreshold=st.sampled_from([3.0, 1.0, 5.0]),
+            ransacReprojThreshold=_THRESHOLDS,
         ),
-        compat="estimateAffinePartial2D",
-        call=_model_and_mask,
-        tier=Close(atol=2e-5),
-        reason=_MASK_REASON.format(
-            what="10 Levenberg-Marquardt iterations on 4 parameters (linear least squares)",
-            size="6.8e-6 (1.1e-5 in 1500 further cases)",
-        ),
+        atol=2e-5,
+        what="10 Levenberg-Marquardt iterations on 4 parameters (linear least squares)",
+        size="6.8e-6 (1.1e-5 in 1500 further cases)",
     ),
-    Entry(
+    _refined_entry(
         "findHomography",
-        "opencv",
-        CV + "findHomography",
-        "cv2.findHomography",
         _scene_cases("homography", 15, ("exact", "noisy", "outliers"), (8, 4)),
-        compat="findHomography",
-        call=_model_and_mask,
-        tier=Close(atol=1e-4),
-        reason=_MASK_REASON.format(
-            what="at most 10 Levenberg-Marquardt iterations on the inliers' reprojection error",
-            size="2.9e-5 (N >= 15; 7.8e-5 in 2250 further cases with N = 15-100, where OpenCV "
-            "stops one tiny step before the replay)",
-        )
-        + ". A final mask of fewer than 8 points leaves the model out of the comparison (a fit "
+        atol=1e-4,
+        what="at most 10 Levenberg-Marquardt iterations on the inliers' reprojection error",
+        size="2.9e-5 (N >= 15; 7.8e-5 in 2250 further cases with N = 15-100, where OpenCV "
+        "stops one tiny step before the replay)",
+        more=". A final mask of fewer than 8 points leaves the model out of the comparison (a fit "
         "to garbage: both libraries' matrices are meaningless and differ). N >= 15 here (no mask "
         "differs in those 2250 cases): with 8-12 points grid positions differ by up to 7e-4 px "
         "(OpenCV stopping a step early), and 0-4 LMEDS masks in 600 differ per N, each a "
         "garbage fit whose recomputed mask keeps at most 1 point; LMEDS with 5-7 points can "
         "also pick a different sample (1 in 600 at N = 7; its medians are float32 rounding "
         "noise of exact 4-point fits)",
-        bench=Bench(lambda _: Case((*_ransac_bench(), 8)), dtypes=("float32",), channels=(1,)),
+        bench=_points_bench(lambda _: Case((*_ransac_bench(), 8))),
     ),
-    Entry(
+    _refined_entry(
         "findHomography",
-        "opencv",
-        CV + "findHomography",
-        "cv2.findHomography",
         _scene_cases("homography", 10, ("exact", "noisy"), (0,)),
-        variant="opencv-least-squares",
-        compat="findHomography",
-        call=_model_and_mask,
-        tier=Close(atol=2e-4),
-        reason=_MASK_REASON.format(
-            what="at most 10 Levenberg-Marquardt iterations on all points (method 0)",
-            size="1.2e-4 at the grid corners, in one N = 10 case where OpenCV stops one step "
-            "(a 5e-10 relative cost decrease) before the replay, 2.7e-5 otherwise",
-        )
-        + "; N >= 10 (see findHomography/opencv for fewer points). Such early stops reach "
+        atol=2e-4,
+        what="at most 10 Levenberg-Marquardt iterations on all points (method 0)",
+        size="1.2e-4 at the grid corners, in one N = 10 case where OpenCV stops one step "
+        "(a 5e-10 relative cost decrease) before the replay, 2.7e-5 otherwise",
+        more="; N >= 10 (see findHomography/opencv for fewer points). Such early stops reach "
         "8e-4 px in 1200 further cases with N = 10-12 (as with the converged fit before), "
         "4.5e-5 px for N >= 15",
+        variant="opencv-least-squares",
     ),
 )
 
@@ -265,10 +250,8 @@ register(
         "consensus set and then recomputes the mask, so its matrix is the fit of a slightly "
         "different set (up to 1.2 px apart at the 640x480 grid corners at N = 50); the core's "
         "is the least-squares fit of exactly its returned inliers",
-        bench=Bench(
+        bench=_points_bench(
             lambda _: Case(_ransac_bench()),
-            dtypes=("float32",),
-            channels=(1,),
             reference=lambda p, q: _cv2().findHomography(p, q, _cv2().RANSAC, 3.0),
         ),
     ),
@@ -284,11 +267,8 @@ register(
         "DLT, OpenCV stops short of it (its float64 cost is the higher one) from its "
         "mean-absolute-deviation DLT (measured 1.2e-4 px at most for N >= 10, at the grid "
         "corners, where a 1-ulp float32 change of the input moves either model by ~5e-5 px)",
-        bench=Bench(
-            lambda _: Case(_ls_bench()),
-            dtypes=("float32",),
-            channels=(1,),
-            reference=lambda p, q: _cv2().findHomography(p, q, 0),
+        bench=_points_bench(
+            lambda _: Case(_ls_bench()), reference=lambda p, q: _cv2().findHomography(p, q, 0)
         ),
     ),
     Entry(
@@ -300,10 +280,8 @@ register(
         tier=Close(atol=1e-7),
         reason="exact correspondences: both recover the true homography, cvref to ~1e-12, "
         "scikit-image's total least squares to ~1e-11 relative (grid positions in px)",
-        bench=Bench(
+        bench=_points_bench(
             lambda _: Case(_ls_bench(1000)),
-            dtypes=("float32",),
-            channels=(1,),
             reference=lambda p, q: _skt().ProjectiveTransform.from_estimate(p, q),
         ),
     ),
@@ -368,69 +346,45 @@ def _transform_cases(dtypes: tuple[str, ...], exact_path: bool) -> Any:
 
 
 register(
-    Entry(
+    opencv_entry(
         "perspectiveTransform",
-        "opencv",
-        CV + "perspectiveTransform",
-        "cv2.perspectiveTransform",
         _perspective_cases(np.float32),
-        compat="perspectiveTransform",
         examples=(Case((np.array([[[0.0, 5.0]], [[2.0, 1.0]]], np.float32), _W0), label="w=0"),),
     ),
-    Entry(
+    opencv_entry(
         "perspectiveTransform",
-        "opencv",
-        CV + "perspectiveTransform",
-        "cv2.perspectiveTransform",
         _perspective_cases(np.float64),
         variant="opencv-float64",
-        compat="perspectiveTransform",
         tier=Close(rtol=1e-13, atol=1e-12),
         reason="float64 points: OpenCV's order of the multiply-adds (not reproduced) changes "
         "the last bits of w and of the numerators (measured 5e-15 relative with w away from 0)",
     ),
-    Entry(
+    opencv_entry(
         "transform",
-        "opencv",
-        CV + "transform",
-        "cv2.transform",
         _transform_cases(("float32",), exact_path=True),
-        compat="transform",
     ),
-    Entry(
+    opencv_entry(
         "transform",
-        "opencv",
-        CV + "transform",
-        "cv2.transform",
         _transform_cases(("float32",), exact_path=False),
         variant="opencv-float32",
-        compat="transform",
         tier=Close(atol=1e-3),
         reason="float32 with other channel counts and matrix shapes: OpenCV's float32 "
         "multiply-add order is not reproduced; cvref computes in float64 and rounds once. "
         "Points up to 1000, entries ~N(0, 1): within 2 float32 ulps of the largest product "
         "term (ulp 4.9e-4 at 4096..8192); measured 4.9e-4",
     ),
-    Entry(
+    opencv_entry(
         "transform",
-        "opencv",
-        CV + "transform",
-        "cv2.transform",
         _transform_cases(("float64",), exact_path=False),
         variant="opencv-float64",
-        compat="transform",
         tier=Close(rtol=1e-14, atol=1e-11),
         reason="float64: OpenCV's order of the multiply-adds is not reproduced (last bits; "
         "measured 4.5e-13 absolute for outputs up to ~4000)",
     ),
-    Entry(
+    opencv_entry(
         "transform",
-        "opencv",
-        CV + "transform",
-        "cv2.transform",
         _transform_cases(("uint8",), exact_path=False),
         variant="opencv-uint8",
-        compat="transform",
         tier=Lsb(1, 0.05),
         reason="integer points: OpenCV accumulates in float32 before rounding for some channel "
         "counts; cvref rounds the float64 value: one level on ties of the float32 rounding",

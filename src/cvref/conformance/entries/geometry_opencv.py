@@ -18,10 +18,11 @@ from hypothesis import strategies as st
 from cvref.compat import _opencv_geometry as cvg
 from cvref.conformance._registry import Bench, Case, Entry, register
 from cvref.conformance._tiers import Close, Lsb
+from cvref.conformance.entries._common import opencv_entry
 from cvref.conformance.strategies import images, make_image
 
-CV = "cvref.compat.opencv."
 KINDS = ("random", "rotation", "translation", "scale")
+_ALL_DEPTHS = ("uint8", "uint16", "float32", "float64")
 #: Destination widths: every width 1..40 (the scalar tail is W % 16) and a few wider.
 WIDTHS = st.one_of(st.integers(1, 40), st.sampled_from([47, 48, 63, 64, 65, 100, 129]))
 
@@ -182,7 +183,7 @@ def _invert_cases(draw: st.DrawFn, dtype: str) -> Case:
 
 def _dihedral_cases(codes: list[int]) -> Any:
     return lambda: st.tuples(
-        images(dtypes=("uint8", "uint16", "float32", "float64"), channels=(1, 2, 3, 4)),
+        images(dtypes=_ALL_DEPTHS, channels=(1, 2, 3, 4)),
         st.sampled_from(codes),
     ).map(lambda t: Case(t))
 
@@ -206,14 +207,20 @@ def _bench_perspective(image: np.ndarray) -> Case:
 def _cubic_ref_cases(kind: str) -> Any:
     """INTER_CUBIC cases of OpenCV's scalar reference routine: 2 channels of every
     depth and float64 with 1, 3 or 4 channels."""
-    all_depths = ("uint8", "uint16", "float32", "float64")
     if kind == "remap":
         maps = ("xy", "x and y", "relative", "fixed")
-        return remap_cases(dtypes=all_depths, channels=(2,), inters=(2,), maps=maps) | (
+        return remap_cases(dtypes=_ALL_DEPTHS, channels=(2,), inters=(2,), maps=maps) | (
             remap_cases(dtypes=("float64",), channels=(1, 3, 4), inters=(2,), maps=maps)
         )
-    return warp_cases(kind, dtypes=all_depths, channels=(2,), inters=(2,)) | warp_cases(
+    return warp_cases(kind, dtypes=_ALL_DEPTHS, channels=(2,), inters=(2,)) | warp_cases(
         kind, dtypes=("float64",), channels=(1, 3, 4), inters=(2,)
+    )
+
+
+def _no_ipp_entry(name: str, cases: Any, **kw: Any) -> Entry:
+    """A warp with IPP off on both sides, writing into an optional ``dst``."""
+    return Entry(
+        name, "opencv", _no_ipp(name), "cv2." + name, cases, ipp=False, outputs=("dst",), **kw
     )
 
 
@@ -227,56 +234,38 @@ _REASON_IPP = (
 
 register(
     # --- exact, IPP off --------------------------------------------------------------
-    Entry(
+    _no_ipp_entry(
         "warpAffine",
-        "opencv",
-        _no_ipp("warpAffine"),
-        "cv2.warpAffine",
         lambda: warp_cases("affine"),
         variant="opencv-ipp-off",
-        ipp=False,
-        outputs=("dst",),
         bench=Bench(_bench_affine, reference="cv2.warpAffine"),
     ),
-    Entry(
+    _no_ipp_entry(
         "warpAffine",
-        "opencv",
-        _no_ipp("warpAffine"),
-        "cv2.warpAffine",
         lambda: (
             warp_cases(
                 "affine",
-                dtypes=("uint8", "uint16", "float32", "float64"),
+                dtypes=_ALL_DEPTHS,
                 channels=(2, 5),
                 inters=(0, 1),
             )
             | warp_cases("affine", dtypes=("float64",), channels=(1, 3), inters=(0, 1))
-            | warp_cases("affine", inters=(4,), dtypes=("uint8", "uint16", "float32", "float64"))
+            | warp_cases("affine", inters=(4,), dtypes=_ALL_DEPTHS)
         ),
         variant="opencv-legacy",
-        ipp=False,
-        outputs=("dst",),
     ),
-    Entry(
+    _no_ipp_entry(
         "warpPerspective",
-        "opencv",
-        _no_ipp("warpPerspective"),
-        "cv2.warpPerspective",
         lambda: warp_cases("perspective"),
         variant="opencv-ipp-off",
-        ipp=False,
-        outputs=("dst",),
         bench=Bench(_bench_perspective, reference="cv2.warpPerspective"),
     ),
-    Entry(
+    _no_ipp_entry(
         "warpPerspective",
-        "opencv",
-        _no_ipp("warpPerspective"),
-        "cv2.warpPerspective",
         lambda: (
             warp_cases(
                 "perspective",
-                dtypes=("uint8", "uint16", "float32", "float64"),
+                dtypes=_ALL_DEPTHS,
                 channels=(2, 5),
                 inters=(0, 1),
             )
@@ -284,18 +273,13 @@ register(
             # nearest on exact .5 ties (90-degree rotations, 2x scaling): not reproduced
         ).filter(lambda c: c.kwargs["flags"] & 7 != 0 or c.label in ("random", "translation")),
         variant="opencv-legacy",
-        ipp=False,
-        outputs=("dst",),
     ),
-    Entry(
+    opencv_entry(
         "remap",
-        "opencv",
-        CV + "remap",
-        "cv2.remap",
         lambda: (
             remap_cases()
             | remap_cases(
-                dtypes=("uint8", "uint16", "float32", "float64"),
+                dtypes=_ALL_DEPTHS,
                 channels=(2, 5),
                 inters=(0, 1),
                 maps=("xy", "x and y", "fixed"),
@@ -304,154 +288,77 @@ register(
             # not reproduced: INTER_CUBIC from a source with a side of 1 and BORDER_CONSTANT
             # writes the exact border value on some pixels where cvref sums it (1 ulp)
         ).filter(lambda c: not (c.args[3] & 7 == 2 and min(c.args[0].shape[:2]) == 1)),
-        compat="remap",
         outputs=("dst",),
     ),
-    Entry(
-        "warpAffine",
-        "opencv",
-        _no_ipp("warpAffine"),
-        "cv2.warpAffine",
-        lambda: _cubic_ref_cases("affine"),
-        variant="opencv-cubic-ref",
-        ipp=False,
-        outputs=("dst",),
+    _no_ipp_entry("warpAffine", lambda: _cubic_ref_cases("affine"), variant="opencv-cubic-ref"),
+    _no_ipp_entry(
+        "warpPerspective", lambda: _cubic_ref_cases("perspective"), variant="opencv-cubic-ref"
     ),
-    Entry(
-        "warpPerspective",
-        "opencv",
-        _no_ipp("warpPerspective"),
-        "cv2.warpPerspective",
-        lambda: _cubic_ref_cases("perspective"),
-        variant="opencv-cubic-ref",
-        ipp=False,
-        outputs=("dst",),
-    ),
-    Entry(
+    opencv_entry(
         "remap",
-        "opencv",
-        CV + "remap",
-        "cv2.remap",
         lambda: _cubic_ref_cases("remap"),
         variant="opencv-cubic-ref",
-        compat="remap",
         outputs=("dst",),
     ),
-    Entry(
-        "convertMaps",
-        "opencv",
-        CV + "convertMaps",
-        "cv2.convertMaps",
-        _convert_maps_cases,
-        compat="convertMaps",
-    ),
-    Entry(
-        "getRotationMatrix2D",
-        "opencv",
-        CV + "getRotationMatrix2D",
-        "cv2.getRotationMatrix2D",
-        _rotation_matrix_cases,
-        compat="getRotationMatrix2D",
-    ),
-    Entry(
-        "getAffineTransform",
-        "opencv",
-        CV + "getAffineTransform",
-        "cv2.getAffineTransform",
-        _points_cases(3),
-        compat="getAffineTransform",
-    ),
-    Entry(
-        "getPerspectiveTransform",
-        "opencv",
-        CV + "getPerspectiveTransform",
-        "cv2.getPerspectiveTransform",
-        _points_cases(4),
-        compat="getPerspectiveTransform",
-    ),
-    Entry(
+    opencv_entry("convertMaps", _convert_maps_cases),
+    opencv_entry("getRotationMatrix2D", _rotation_matrix_cases),
+    opencv_entry("getAffineTransform", _points_cases(3)),
+    opencv_entry("getPerspectiveTransform", _points_cases(4)),
+    opencv_entry("invertAffineTransform", lambda: _invert_cases("float64")),
+    opencv_entry(
         "invertAffineTransform",
-        "opencv",
-        CV + "invertAffineTransform",
-        "cv2.invertAffineTransform",
-        lambda: _invert_cases("float64"),
-        compat="invertAffineTransform",
-    ),
-    Entry(
-        "invertAffineTransform",
-        "opencv",
-        CV + "invertAffineTransform",
-        "cv2.invertAffineTransform",
         lambda: _invert_cases("float32"),
         variant="opencv-float32",
         tier=Close(rtol=1.2e-5, atol=0),
         reason="float32 matrices: OpenCV inverts with its soft-float routines in an order "
         "not pinned down; cvref inverts in double and rounds once. Measured on 300 random "
         "matrices: relative |d| <= 8.9e-6 (a few float32 ulps)",
+        compat=None,
     ),
-    Entry(
-        "rotate", "opencv", CV + "rotate", "cv2.rotate", _dihedral_cases([0, 1, 2]), compat="rotate"
-    ),
-    Entry(
-        "flip", "opencv", CV + "flip", "cv2.flip", _dihedral_cases([0, 1, -1, 3, -2]), compat="flip"
-    ),
+    opencv_entry("rotate", _dihedral_cases([0, 1, 2])),
+    opencv_entry("flip", _dihedral_cases([0, 1, -1, 3, -2])),
 )
 
 register(
     # --- OpenCV's default (IPP on): the cases IPP takes ------------------------------
-    Entry(
+    opencv_entry(
         "warpAffine",
-        "opencv",
-        CV + "warpAffine",
-        "cv2.warpAffine",
         lambda: warp_cases("affine", dtypes=("uint8", "uint16"), inters=(1,), borders=_IPP_BORDERS),
-        compat="warpAffine",
         tier=Lsb(1, 0.005),
         reason=_REASON_IPP + "uint8/uint16 bilinear, measured over 400 cases: 0.22% of "
         "values differ, by one",
     ),
-    Entry(
+    opencv_entry(
         "warpAffine",
-        "opencv",
-        CV + "warpAffine",
-        "cv2.warpAffine",
         lambda: warp_cases("affine", dtypes=("uint8", "uint16"), inters=(0,), borders=_IPP_BORDERS),
         variant="opencv-ipp-nearest",
         tier=Lsb(65535, 0.01),
         reason=_REASON_IPP + "nearest: where a position falls exactly on .5 (90/180-degree "
         "rotations, 2x and 0.5x scalings) IPP's own rounding errors pick the pixel, so a "
         "neighbour (any value) is taken. Measured over 400 cases: 0.33% of values differ",
+        compat=None,
     ),
-    Entry(
+    opencv_entry(
         "warpAffine",
-        "opencv",
-        CV + "warpAffine",
-        "cv2.warpAffine",
         lambda: warp_cases("affine", dtypes=("float32",), inters=(0, 1), borders=_IPP_BORDERS),
         variant="opencv-ipp-float32",
         tier=Close(rtol=0, atol=1.0),
         reason=_REASON_IPP + "float32 (images in [0, 1]): bilinear within 1.2e-7 except "
         "where nearest picks the neighbour of an exact .5 tie (then the full range). "
         "Measured over 400 cases: 0.30% of values differ",
+        compat=None,
     ),
-    Entry(
+    opencv_entry(
         "warpPerspective",
-        "opencv",
-        CV + "warpPerspective",
-        "cv2.warpPerspective",
         lambda: warp_cases(
             "perspective", dtypes=("uint8", "uint16"), inters=(1,), borders=_IPP_BORDERS
         ),
-        compat="warpPerspective",
         tier=Lsb(1, 0.005),
         reason=_REASON_IPP + "uint8/uint16 bilinear, measured over 400 cases: 0.085% of "
         "values differ, by one",
     ),
-    Entry(
+    opencv_entry(
         "warpPerspective",
-        "opencv",
-        CV + "warpPerspective",
-        "cv2.warpPerspective",
         lambda: (
             warp_cases("perspective", dtypes=("float32",), inters=(1,), borders=_IPP_BORDERS)
             | warp_cases(
@@ -462,5 +369,6 @@ register(
         tier=Close(rtol=0, atol=1.0),
         reason=_REASON_IPP + "float32 (images in [0, 1]): bilinear within 1.2e-7, the "
         "32F C1 nearest ties as for warpAffine. Measured over 400 cases: 2.3% of values differ",
+        compat=None,
     ),
 )

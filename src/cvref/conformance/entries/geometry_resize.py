@@ -16,9 +16,9 @@ from hypothesis import strategies as st
 
 from cvref.conformance._registry import Bench, Case, Entry, register
 from cvref.conformance._tiers import Close, Lsb
+from cvref.conformance.entries._common import CV
 from cvref.conformance.strategies import images
 
-CV = "cvref.compat.opencv."
 _SIMPLE = (0.25, 1 / 3, 0.5, 2.0, 3.0, 4.0)
 
 
@@ -51,79 +51,51 @@ def _no_ipp(src: np.ndarray, dsize: Any, **kwargs: Any) -> np.ndarray:
     return opencv.resize(src, dsize, ipp=False, **kwargs)
 
 
+def _resize_entry(cases: Any, variant: str, **kw: Any) -> Entry:
+    """``cvref.compat.opencv.resize`` against ``cv2.resize`` (IPP as OpenCV's default)."""
+    return Entry("resize", "opencv", CV + "resize", "cv2.resize", cases, variant=variant, **kw)
+
+
+def _no_ipp_entry(cases: Any, variant: str, **kw: Any) -> Entry:
+    """``cvref.compat.opencv.resize`` against ``cv2.resize``, both with IPP off."""
+    return Entry("resize", "opencv", _no_ipp, "cv2.resize", cases, variant=variant, ipp=False, **kw)
+
+
 _ALL = (0, 1, 2, 3, 4, 5, 6)
 _U8_F32 = ("uint8", "float32")
 
 register(
-    Entry(
-        "resize",
-        "opencv",
-        CV + "resize",
-        "cv2.resize",
+    _resize_entry(
         _cases((0, 1, 3, 4, 5, 6), ("uint8",)),
-        variant="cv2",
+        "cv2",
         compat="resize",
-        reason="",
         bench=Bench(lambda i: Case((i, (1280, 720))), dtypes=_U8_F32, channels=(1, 3)),
     ),
-    Entry(
-        "resize",
-        "opencv",
-        CV + "resize",
-        "cv2.resize",
+    _resize_entry(
         _cases((0, 3, 4, 6), ("float32", "uint16")),  # LANCZOS4 stays native with IPP on
-        variant="cv2-float",
+        "cv2-float",
     ),
-    Entry(
-        "resize",
-        "opencv",
-        _no_ipp,
-        "cv2.resize",
+    _no_ipp_entry(
         _cases(_ALL, ("uint8",)),
-        variant="cv2-ipp-off",
-        ipp=False,
+        "cv2-ipp-off",
         examples=(
             Case((np.arange(48, dtype=np.float32).reshape(4, 12), (6, 2)), {"interpolation": 1}),
             Case((np.arange(60, dtype=np.uint8).reshape(5, 12), None), {"fx": 0.5, "fy": 0.5}),
         ),
     ),
-    Entry(
-        "resize",
-        "opencv",
-        _no_ipp,
-        "cv2.resize",
-        _cases((0, 1, 2, 3, 5, 6), ("float32",)),
-        variant="cv2-ipp-off-f32",
-        ipp=False,
-    ),
-    Entry(
-        "resize",
-        "opencv",
-        _no_ipp,
-        "cv2.resize",
-        _cases((0, 1, 3, 6), ("uint16",)),
-        variant="cv2-ipp-off-u16",
-        ipp=False,
-    ),
-    Entry(
-        "resize",
-        "opencv",
-        CV + "resize",
-        "cv2.resize",
+    _no_ipp_entry(_cases((0, 1, 2, 3, 5, 6), ("float32",)), "cv2-ipp-off-f32"),
+    _no_ipp_entry(_cases((0, 1, 3, 6), ("uint16",)), "cv2-ipp-off-u16"),
+    _resize_entry(
         _cases((2,), ("uint8",)),
-        variant="cv2-ipp-u8-cubic",
+        "cv2-ipp-u8-cubic",
         tier=Lsb(1, 0.04),
         reason="with IPP on (OpenCV's default) 8U INTER_CUBIC runs in Intel IPP, whose rounding "
         "is not public; cvref computes OpenCV's own kernel (exact with IPP off). Measured over "
         "100 random size pairs: 2.5% of values differ, by one",
     ),
-    Entry(
-        "resize",
-        "opencv",
-        CV + "resize",
-        "cv2.resize",
+    _resize_entry(
         _cases((1, 2, 5), ("float32",)),
-        variant="cv2-ipp-f32",
+        "cv2-ipp-f32",
         tier=Close(rtol=0, atol=4e-6),
         reason="with IPP on (OpenCV's default) 32F INTER_LINEAR (also INTER_LINEAR_EXACT, which "
         "falls back to it) and INTER_CUBIC run in Intel IPP "
@@ -131,22 +103,12 @@ register(
         "Measured on 0..255 data: 38% (linear) / 19% (cubic) of values exact, max 7.6e-4, "
         "i.e. about 3e-6 of the range",
     ),
-    Entry(
-        "resize",
-        "opencv",
-        _no_ipp,
-        "cv2.resize",
+    _no_ipp_entry(
         _cases((4,), ("float32",)),
-        variant="cv2-lanczos-f32",  # exact since the float32 distances f32(a + 3) - k
-        ipp=False,
+        "cv2-lanczos-f32",  # exact since the float32 distances f32(a + 3) - k
     ),
-    Entry(
-        "resize",
-        "opencv",
-        _no_ipp,
-        "cv2.resize",
+    _no_ipp_entry(
         _cases((2, 4), ("uint16",)),
-        variant="cv2-u16-cubic",  # vertical sums: CUBIC 8 lanes reversed, LANCZOS4 forward
-        ipp=False,
+        "cv2-u16-cubic",  # vertical sums: CUBIC 8 lanes reversed, LANCZOS4 forward
     ),
 )

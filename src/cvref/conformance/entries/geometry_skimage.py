@@ -17,9 +17,9 @@ from hypothesis import strategies as st
 
 from cvref.conformance._registry import Bench, Case, Entry, register
 from cvref.conformance._tiers import Close
+from cvref.conformance.entries._common import SK
 from cvref.conformance.strategies import images
 
-SK = "cvref.compat.skimage."
 _MODES = ("constant", "edge", "symmetric", "reflect", "wrap")
 _DTYPES = ("uint8", "uint16", "float32", "float64")
 
@@ -131,6 +131,11 @@ def _inverse_and_points(fn: Any, matrix: np.ndarray, points: np.ndarray) -> np.n
     return np.concatenate([t.inverse.params.ravel(), t(points).ravel(), t.inverse(points).ravel()])
 
 
+def _transform_entry(name: str, cases: Any, **kw: Any) -> Entry:
+    """``cvref.compat.skimage.<name>`` against ``skimage.transform.<name>``."""
+    return Entry(name, "skimage", SK + name, "skimage.transform." + name, cases, **kw)
+
+
 _CLOSE = Close(rtol=0, atol=1e-6)
 _CLOSE_REASON = (
     "orders 1 and 3 sum in a different order than scikit-image's Cython loop (float32 "
@@ -139,11 +144,8 @@ _CLOSE_REASON = (
 )
 
 register(
-    Entry(
+    _transform_entry(
         "warp",
-        "skimage",
-        SK + "warp",
-        "skimage.transform.warp",
         lambda: _warp_cases((0,)),
         compat="warp",
         bench=Bench(
@@ -155,21 +157,15 @@ register(
             channels=(1,),
         ),
     ),
-    Entry(
+    _transform_entry(
         "warp",
-        "skimage",
-        SK + "warp",
-        "skimage.transform.warp",
         lambda: _warp_cases((1, 3)),
         variant="skimage-order13",
         tier=_CLOSE,
         reason=_CLOSE_REASON,
     ),
-    Entry(
+    _transform_entry(
         "resize",
-        "skimage",
-        SK + "resize",
-        "skimage.transform.resize",
         _resize_cases,
         variant="skimage",
         compat="resize",
@@ -177,63 +173,42 @@ register(
         reason="order 1 blends in float64 like scipy.ndimage.zoom but in another order: "
         "measured max |d| 7e-8 of the range (float32), 3e-16 (float64); order 0 exact",
     ),
-    Entry(
+    _transform_entry(
         "rescale",
-        "skimage",
-        SK + "rescale",
-        "skimage.transform.rescale",
         _rescale_cases,
         compat="rescale",
         tier=_CLOSE,
         reason="as resize/skimage: order 1 within 1e-7 of the range, order 0 exact",
     ),
-    Entry(
+    _transform_entry(
         "rotate",
-        "skimage",
-        SK + "rotate",
-        "skimage.transform.rotate",
         lambda: _rotate_cases((0,)),
         compat="rotate",
     ),
-    Entry(
+    _transform_entry(
         "rotate",
-        "skimage",
-        SK + "rotate",
-        "skimage.transform.rotate",
         lambda: _rotate_cases((1, 3)),
         variant="skimage-order13",
         tier=_CLOSE,
         reason=_CLOSE_REASON,
     ),
-    Entry(
+    _transform_entry(
         "AffineTransform",
-        "skimage",
-        SK + "AffineTransform",
-        "skimage.transform.AffineTransform",
         _affine_params,
         call=_params,
     ),
-    Entry(
+    _transform_entry(
         "EuclideanTransform",
-        "skimage",
-        SK + "EuclideanTransform",
-        "skimage.transform.EuclideanTransform",
         lambda: _similar_params(False),
         call=_params,
     ),
-    Entry(
+    _transform_entry(
         "SimilarityTransform",
-        "skimage",
-        SK + "SimilarityTransform",
-        "skimage.transform.SimilarityTransform",
         lambda: _similar_params(True),
         call=_params,
     ),
-    Entry(
+    _transform_entry(
         "ProjectiveTransform",
-        "skimage",
-        SK + "ProjectiveTransform",
-        "skimage.transform.ProjectiveTransform",
         _projective,
         call=_inverse_and_points,
     ),

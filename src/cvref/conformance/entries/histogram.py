@@ -10,12 +10,16 @@ from hypothesis import strategies as st
 from cvref import intensity as core
 from cvref.conformance._registry import Bench, Case, Entry, register
 from cvref.conformance._tiers import Divergent, Lsb
-from cvref.conformance.entries._common import image_cases, one_image
+from cvref.conformance.entries._common import SK, image_cases, one_image, opencv_entry
 from cvref.conformance.strategies import images, make_image
 
-CV = "cvref.compat.opencv."
 U8 = ("uint8",)
 INTEGER = ("uint8", "uint16")
+
+
+def _exposure_entry(name: str, cases: Any, **kw: Any) -> Entry:
+    """``cvref.compat.skimage.<name>`` against ``skimage.exposure.<name>``."""
+    return Entry(name, "skimage", SK + name, "skimage.exposure." + name, cases, compat=name, **kw)
 
 
 def _edge_images(dtype: str) -> tuple[Case, ...]:
@@ -97,34 +101,22 @@ def _calchist_cases(draw: st.DrawFn) -> Case:
 
 
 register(
-    Entry(
+    opencv_entry(
         "equalizeHist",
-        "opencv",
-        CV + "equalizeHist",
-        "cv2.equalizeHist",
         image_cases(dtypes=U8, channels=(1,)),
-        compat="equalizeHist",
         examples=_edge_images("uint8"),
         bench=Bench(one_image, dtypes=U8, channels=(1,)),
     ),
-    Entry(
+    opencv_entry(
         "createCLAHE",
-        "opencv",
-        CV + "createCLAHE",
-        "cv2.createCLAHE",
         lambda: _clahe_cases(),
-        compat="createCLAHE",
         call=_apply_clahe,
         examples=_clahe_examples(),
         bench=Bench(lambda i: Case((i, 2.0, (8, 8))), dtypes=U8, channels=(1,)),
     ),
-    Entry(
+    opencv_entry(
         "calcHist",
-        "opencv",
-        CV + "calcHist",
-        "cv2.calcHist",
         lambda: _calchist_cases(),
-        compat="calcHist",
         outputs=("hist",),
         bench=Bench(lambda i: Case(([i], [0], None, [256], [0, 256])), dtypes=U8, channels=(1,)),
     ),
@@ -200,7 +192,6 @@ register(
 )
 
 
-SK = "cvref.compat.skimage."
 ALL = ("uint8", "uint16", "float32", "float64")
 
 
@@ -230,30 +221,18 @@ def _sk_equalize_cases(draw: st.DrawFn) -> Case:
 
 
 register(
-    Entry(
+    _exposure_entry(
         "histogram",
-        "skimage",
-        SK + "histogram",
-        "skimage.exposure.histogram",
         lambda: _sk_histogram_cases(),
-        compat="histogram",
         bench=Bench(one_image, channels=(1,)),
     ),
-    Entry(
+    _exposure_entry(
         "cumulative_distribution",
-        "skimage",
-        SK + "cumulative_distribution",
-        "skimage.exposure.cumulative_distribution",
         image_cases(dtypes=ALL, channels=(1,), overrange=True, nbins=st.sampled_from([256, 64, 7])),
-        compat="cumulative_distribution",
     ),
-    Entry(
+    _exposure_entry(
         "equalize_hist",
-        "skimage",
-        SK + "equalize_hist",
-        "skimage.exposure.equalize_hist",
         lambda: _sk_equalize_cases(),
-        compat="equalize_hist",
         examples=_edge_images("uint16")[1:],
         bench=Bench(one_image, channels=(1,)),
     ),
@@ -275,13 +254,9 @@ def _sk_clahe_cases(draw: st.DrawFn) -> Case:
 
 
 register(
-    Entry(
+    _exposure_entry(
         "equalize_adapthist",
-        "skimage",
-        SK + "equalize_adapthist",
-        "skimage.exposure.equalize_adapthist",
         lambda: _sk_clahe_cases(),
-        compat="equalize_adapthist",
         examples=(
             Case((make_image((64, 70), "uint8", "ramp", 1),), label="64x70 ramp, defaults"),
             Case(

@@ -11,14 +11,13 @@ from cvref import intensity as core
 from cvref.conformance._registry import Bench, Case, Entry, register
 from cvref.conformance._tiers import Close, Divergent, Lsb
 from cvref.conformance.entries import _opencv_cases as oc
-from cvref.conformance.entries._common import image_cases, one_image
+from cvref.conformance.entries._common import SK, image_cases, one_image, opencv_entry
 from cvref.conformance.strategies import images, make_image
 
 ALL = ("uint8", "uint16", "float32", "float64")
 INTEGER = ("uint8", "uint16")
 FLOAT = ("float32", "float64")
 U8 = ("uint8",)
-SK = "cvref.compat.skimage."
 
 gammas = st.floats(0.05, 5.0)
 gains = st.floats(0.0, 1.0)
@@ -37,59 +36,47 @@ def _ramp(dtype: str, shape: tuple[int, ...] = (256, 256)) -> np.ndarray:
 
 # --- scikit-image compat profile: exact -----------------------------------------------
 
+
+def _skimage_entry(module: str, name: str, cases: Any, **kw: Any) -> Entry:
+    """``cvref.compat.skimage.<name>`` against ``skimage.<module>.<name>``."""
+    return Entry(name, "skimage", SK + name, f"skimage.{module}.{name}", cases, compat=name, **kw)
+
+
 register(
-    Entry(
+    _skimage_entry(
+        "util",
         "invert",
-        "skimage",
-        SK + "invert",
-        "skimage.util.invert",
         image_cases(dtypes=ALL, overrange=True, nonfinite=True, signed_float=st.booleans()),
-        compat="invert",
         bench=Bench(one_image),
     ),
-    Entry(
+    _skimage_entry(
+        "exposure",
         "adjust_gamma",
-        "skimage",
-        SK + "adjust_gamma",
-        "skimage.exposure.adjust_gamma",
         image_cases(dtypes=ALL, gamma=gammas, gain=gains),
-        compat="adjust_gamma",
         bench=Bench(lambda i: Case((i, 0.45))),
     ),
-    Entry(
+    _skimage_entry(
+        "exposure",
         "adjust_log",
-        "skimage",
-        SK + "adjust_log",
-        "skimage.exposure.adjust_log",
         image_cases(dtypes=ALL, gain=gains, inv=st.booleans()),
-        compat="adjust_log",
     ),
-    Entry(
+    _skimage_entry(
+        "util",
         "img_as_float",
-        "skimage",
-        SK + "img_as_float",
-        "skimage.util.img_as_float",
         image_cases(dtypes=ALL, overrange=True, nonfinite=True),
-        compat="img_as_float",
     ),
-    Entry(
+    _skimage_entry(
+        "util",
         "img_as_ubyte",
-        "skimage",
-        SK + "img_as_ubyte",
-        "skimage.util.img_as_ubyte",
         image_cases(dtypes=ALL),
-        compat="img_as_ubyte",
         examples=(
             Case((np.array([[0, 17, 255]], np.uint16),), label="uint16 whose max fits in uint8"),
         ),
     ),
-    Entry(
+    _skimage_entry(
+        "util",
         "img_as_uint",
-        "skimage",
-        SK + "img_as_uint",
-        "skimage.util.img_as_uint",
         image_cases(dtypes=ALL),
-        compat="img_as_uint",
     ),
 )
 
@@ -109,13 +96,10 @@ def _rescale_cases(draw: st.DrawFn) -> Case:
 
 
 register(
-    Entry(
+    _skimage_entry(
+        "exposure",
         "rescale_intensity",
-        "skimage",
-        SK + "rescale_intensity",
-        "skimage.exposure.rescale_intensity",
         lambda: _rescale_cases(),
-        compat="rescale_intensity",
         bench=Bench(one_image),
     ),
 )
@@ -231,52 +215,42 @@ def _skimage() -> Any:
 
 # --- OpenCV compat profile: exact -------------------------------------------------------
 
-CV = "cvref.compat.opencv."
-
 
 def _gamma_lut(image: np.ndarray) -> Case:
     table = np.rint(255 * (np.arange(256) / 255) ** 0.5).astype(np.uint8)
     return Case((image, table))
 
 
-def _opencv_entry(name: str, cases: Any, **kw: Any) -> Entry:
-    return Entry(name, "opencv", CV + name, "cv2." + name, cases, compat=name, **kw)
-
-
 register(
-    _opencv_entry("LUT", lambda: oc.lut_cases(), bench=Bench(_gamma_lut, dtypes=U8)),
-    _opencv_entry(
+    opencv_entry("LUT", lambda: oc.lut_cases(), bench=Bench(_gamma_lut, dtypes=U8)),
+    opencv_entry(
         "convertScaleAbs",
         lambda: oc.convert_scale_abs_cases(),
         bench=Bench(lambda i: Case((i,), {"alpha": 1.5, "beta": 10.0})),
     ),
-    _opencv_entry(
+    opencv_entry(
         "normalize",
         lambda: oc.normalize_integer_norm_cases(),
         bench=Bench(lambda i: Case((i, None, 0, 255, 32))),
     ),
-    Entry(
+    opencv_entry(
         "normalize",
-        "opencv",
-        CV + "normalize",
-        "cv2.normalize",
         lambda: oc.normalize_float_norm_cases(),
         variant="opencv-float-norms",
         tier=Close(rtol=2.4e-7),
-        compat="normalize",
         reason="OpenCV sums float L1/L2 norms in SIMD blocks in an order not reproduced; cvref "
         "sums exactly (math.fsum). The norms differ by ~1e-15 relative, so the scale does too; "
         "float32 outputs then differ by at most 2 ulp, float64 outputs by ~1e-15",
     ),
-    _opencv_entry(
+    opencv_entry(
         "bitwise_not",
         image_cases(dtypes=ALL, overrange=True, nonfinite=True),
         bench=Bench(one_image),
     ),
-    _opencv_entry("add", lambda: oc.arithmetic_cases()),
-    _opencv_entry("subtract", lambda: oc.arithmetic_cases()),
-    _opencv_entry("multiply", lambda: oc.multiply_cases()),
-    _opencv_entry("addWeighted", lambda: oc.add_weighted_cases()),
+    opencv_entry("add", lambda: oc.arithmetic_cases()),
+    opencv_entry("subtract", lambda: oc.arithmetic_cases()),
+    opencv_entry("multiply", lambda: oc.multiply_cases()),
+    opencv_entry("addWeighted", lambda: oc.add_weighted_cases()),
 )
 
 

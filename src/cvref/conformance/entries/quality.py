@@ -11,9 +11,8 @@ from cvref import quality as core
 from cvref.conformance._registry import Bench, Case, Entry, register
 from cvref.conformance._tiers import Close
 from cvref.conformance.entries import _opencv_cases as oc
+from cvref.conformance.entries._common import SK
 from cvref.conformance.strategies import image_pairs
-
-SK = "cvref.compat.skimage."
 
 
 def _pairs(dtypes: tuple[str, ...], **params: st.SearchStrategy[Any]) -> Any:

@@ -16,9 +16,9 @@ import numpy as np
 from hypothesis import strategies as st
 
 from cvref.conformance._registry import Bench, Case, Entry, register
+from cvref.conformance.entries._common import SK
 from cvref.conformance.strategies import images, make_image
 
-SK = "cvref.compat.skimage."
 ALL = ("uint8", "uint16", "float32", "float64")
 
 #: Natural float range (low, high) per channel of each space; unit images are mapped
