@@ -206,6 +206,38 @@ def test_points_at_infinity_in_a_warp_take_the_border_value():
     assert out[0, 0] == 100
 
 
+@given(
+    images(dtypes=ALL, channels=(1,)),
+    INTERP,
+    st.sampled_from(g.BORDERS),
+    st.sampled_from(["rotation", "shift", "perspective"]),
+)
+def test_a_one_channel_axis_warps_like_the_plane(img, interp, border, kind):
+    # (H, W, 1) is an image of one channel, not a different layout (nearest used to fail)
+    h, w = img.shape
+    m = {
+        "rotation": g.rotation(23, ((w - 1) / 2, (h - 1) / 2)).matrix,
+        "shift": np.array([[1, 0, 0.5], [0, 1, -1.25], [0, 0, 1]]),
+        "perspective": np.array([[1, 0.1, 0], [0, 1, 0], [0.01, 0.02, 1]]),
+    }[kind]
+    warp = g.warp_perspective if kind == "perspective" else g.warp_affine
+    kw = dict(interpolation=interp, border=border, border_value=3)
+    dst = make_image((h, w), img.dtype.name, "uniform", 2)
+    plane = warp(img, m, out=dst.copy(), **kw) if border == "transparent" else warp(img, m, **kw)
+    out = warp(
+        img[..., None],
+        m,
+        **kw,
+        **({"out": dst[..., None].copy()} if border == "transparent" else {}),
+    )
+    assert out.shape == (h, w, 1)
+    np.testing.assert_array_equal(out[..., 0], plane)
+    resized = g.resize(img[..., None], (h + 3, w + 1), interpolation="nearest")
+    np.testing.assert_array_equal(
+        resized[..., 0], g.resize(img, (h + 3, w + 1), interpolation="nearest")
+    )
+
+
 def test_memory_of_a_4k_rgb_warp_is_input_output_and_a_bounded_band():
     img = make_image((2160, 3840, 3), "uint8", "uniform", 1)
     t = g.rotation(17, (1919.5, 1079.5)) @ g.scaling(1.1, center=(1919.5, 1079.5))

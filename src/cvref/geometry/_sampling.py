@@ -141,7 +141,8 @@ class Source:
         self.channels = 1 if img.ndim == 2 else img.shape[2]
         self.dtype = img.dtype
         self.flat = img.reshape(-1)
-        self.pixels = img.reshape(-1) if img.ndim == 2 else img.reshape(-1, self.channels)
+        # one element a pixel for a single channel, (H, W) or (H, W, 1) alike
+        self.pixels = self.flat if self.channels == 1 else img.reshape(-1, self.channels)
         self.border = border
         bv = border_values(border_value, self.channels, img.dtype)
         self.fill = bv if img.ndim == 3 else bv[0]  # in the image dtype
@@ -196,15 +197,21 @@ def _split(s: NDArray[np.float64]) -> tuple[NDArray[np.intp], NDArray[np.float64
 
 
 def _flat_index(
-    fy: NDArray[np.float64], fx: NDArray[np.float64], w: int, c: int, buf: Scratch
+    fy: NDArray[np.float64],
+    fx: NDArray[np.float64],
+    w: int,
+    c: int,
+    buf: Scratch,
+    key: object = "index",
 ) -> NDArray[np.intp]:
     """``(fy w + fx) c`` of integer-valued float positions as flat indices (exact
-    where the pixel is inside the image; callers clip or overwrite the others)."""
+    where the pixel is inside the image; callers clip or overwrite the others),
+    in the buffer `key` of `buf`."""
     t = np.multiply(fy, w, out=buf.get("index64", fy.size))
     t += fx
     if c > 1:
         t *= c
-    index = buf.get("index", fy.size, np.intp)
+    index = buf.get(key, fy.size, np.intp)
     np.copyto(index, t, casting="unsafe")
     return index
 
@@ -279,6 +286,8 @@ def bilinear(
     if w >= 2 and h >= 2:
         bad = None
         if not (fsx.min() >= 0 and fsx.max() <= w - 2 and fsy.min() >= 0 and fsy.max() <= h - 2):
+            if src.border in _EDGE_BORDERS:
+                return _bilinear_edges(src, fsx, fsy, fx, fy, dst, buf)
             outside = (fsx < 0) | (fsx > w - 2) | (fsy < 0) | (fsy > h - 2)
             bad = np.flatnonzero(outside)  # their values are computed again below
         i = _flat_index(fsy, fsx, w, c, buf)
@@ -315,6 +324,66 @@ def bilinear(
     bfx, bfy = fx[bad], fy[bad]
     for k, p in enumerate(planes):
         p[bad] = _lerp(taps[0][k], taps[1][k], taps[2][k], taps[3][k], bfx, bfy)
+    return planes
+
+
+#: Borders whose taps `_bilinear_edges` fills band-wide (the others go pixel by pixel).
+_EDGE_BORDERS = ("constant", "transparent", "replicate")
+
+
+def _bilinear_edges(
+    src: Source,
+    fsx: NDArray[np.float64],
+    fsy: NDArray[np.float64],
+    fx: NDArray[np.float64],
+    fy: NDArray[np.float64],
+    dst: list[NDArray] | None,
+    buf: Scratch,
+) -> list[NDArray]:
+    """`bilinear` for a band that reaches past the image (w, h >= 2), border constant,
+    transparent or replicate: the same four taps and blend for every pixel, with the
+    border applied to each tap over the whole band instead of to a list of pixels.
+
+    Replicate clamps each tap's column and row into the image. Constant and
+    transparent read every tap at a clipped index and then overwrite the taps that
+    lie outside with the border value (or the destination's value).
+    """
+    n = fsx.size
+    h, w, c = src.height, src.width, src.channels
+    flat = src.flat
+    if src.border == "replicate":
+        x1 = np.add(fsx, 1, out=buf.get("x1", n))
+        y1 = np.add(fsy, 1, out=buf.get("y1", n))
+        xs = [np.clip(x, 0, w - 1, out=x) for x in (fsx, x1)]
+        ys = [np.clip(y, 0, h - 1, out=y) for y in (fsy, y1)]
+        index = [
+            _flat_index(y, x, w, c, buf, key=("tap", j, i))
+            for j, y in enumerate(ys)
+            for i, x in enumerate(xs)
+        ]
+        masks = None
+    else:
+        # tap (fsx + i, fsy + j) is outside when its column or its row is
+        cols = [(fsx < 0) | (fsx > w - 1), (fsx < -1) | (fsx > w - 2)]
+        rows = [(fsy < 0) | (fsy > h - 1), (fsy < -1) | (fsy > h - 2)]
+        masks = [r | q for r in rows for q in cols]
+        i00 = _flat_index(fsy, fsx, w, c, buf)
+        row = w * c
+        index = [i00] + [  # clipped by np.take below
+            np.add(i00, d, out=buf.get(("tap", d), n, np.intp)) for d in (c, row, row + c)
+        ]
+    raw = None if flat.dtype == np.float64 else buf.get("raw", n, flat.dtype)
+    planes = []
+    for k in range(c):
+        taps = [buf.get(name, n) for name in ("p00", "p01", "p10")] + [buf.get(("p11", k), n)]
+        for t, (p, i) in enumerate(zip(taps, index, strict=True)):
+            if raw is None:
+                np.take(flat[k:], i, out=p, mode="clip")
+            else:
+                np.copyto(p, np.take(flat[k:], i, out=raw, mode="clip"))
+            if masks is not None:
+                np.copyto(p, src.fill64[k] if dst is None else dst[k], where=masks[t])
+        planes.append(_lerp(*taps, fx, fy))
     return planes
 
 
