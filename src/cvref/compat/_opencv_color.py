@@ -32,9 +32,12 @@ OpenCV's own.
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.bands import map_rows
 from cvref._core.dtypes import SUPPORTED_DTYPES, dtype_max
 from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32
@@ -292,11 +295,16 @@ def cvtColor(
     if img.dtype == np.float32 and (code in _TO_GRAY or code in _FORWARD or code in _INVERSE):
         _channels(img, _TO_GRAY[code][0] if code in _TO_GRAY else 3, code)
         with np.errstate(invalid="ignore", over="ignore"):  # inf and NaN pass through
+            # in row bands: the kernels' column rules depend on the width only
             if code in _TO_GRAY:
-                return _into(dst, _gray32(img, _TO_GRAY[code][1], ipp))
-            if code in _FORWARD:
-                return _into(dst, _forward32(img, *_FORWARD[code]))
-            return _into(dst, _inverse32(img, *_INVERSE[code]))
+                kernel = partial(_gray32, bgr=_TO_GRAY[code][1], ipp=ipp)
+            elif code in _FORWARD:
+                kernel = partial(_forward32, kind=_FORWARD[code][0], bgr=_FORWARD[code][1])
+            else:
+                kernel = partial(_inverse32, kind=_INVERSE[code][0], bgr=_INVERSE[code][1])
+            shape = img.shape[:2] if code in _TO_GRAY else (*img.shape[:2], 3)
+            out = map_rows(img, kernel, np.float32, shape, raw=True)
+            return _into(dst, out)
     if code in _TO_GRAY:
         n, bgr = _TO_GRAY[code]
         _channels(img, n, code)
