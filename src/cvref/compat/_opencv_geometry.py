@@ -45,6 +45,7 @@ from numpy.typing import ArrayLike, NDArray
 from cvref._core.errors import ShapeError
 from cvref._core.fma import fma32, fma64
 from cvref._core.validate import check_array, check_image, check_real
+from cvref.compat._opencv_mat import check_mat
 
 __all__ = [
     "BORDER_CONSTANT",
@@ -1510,7 +1511,7 @@ def rotate(src: ArrayLike, rotateCode: int, dst: NDArray | None = None) -> NDArr
     >>> rotate(np.array([[1, 2], [3, 4]], np.uint8), ROTATE_90_CLOCKWISE).tolist()
     [[3, 1], [4, 2]]
     """
-    img = check_image(src, "src", dtypes=_DTYPES)
+    img = check_mat(src, "src", dtypes=_DTYPES)
     if rotateCode not in (0, 1, 2) or isinstance(rotateCode, bool):
         raise ValueError(
             "rotateCode must be ROTATE_90_CLOCKWISE, ROTATE_180 or ROTATE_90_COUNTERCLOCKWISE, "
@@ -1541,7 +1542,7 @@ def flip(src: ArrayLike, flipCode: int, dst: NDArray | None = None) -> NDArray:
     >>> flip(np.array([[1, 2], [3, 4]], np.uint8), 1).tolist()
     [[2, 1], [4, 3]]
     """
-    img = check_image(src, "src", dtypes=_DTYPES)
+    img = check_mat(src, "src", dtypes=_DTYPES)
     if isinstance(flipCode, (bool, np.bool_)) or not isinstance(flipCode, (int, np.integer)):
         raise TypeError(f"flipCode must be an int, got {flipCode!r}")
     if flipCode == 0:

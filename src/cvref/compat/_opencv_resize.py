@@ -50,7 +50,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from cvref._core.validate import check_image, check_real
+from cvref._core.validate import check_real
+from cvref.compat._opencv_mat import check_mat
 
 __all__ = ["resize"]  # the INTER_* codes are exported with the warps (_opencv_geometry)
 
@@ -502,7 +503,7 @@ def resize(
     [[0, 0, 100, 100, 200, 200, 250, 250]]
     """
     del ipp  # OpenCV's own kernels either way
-    img = check_image(src, "src", dtypes=_DTYPES)
+    img = check_mat(src, "src", dtypes=_DTYPES)
     code = _check_interpolation(interpolation)
     sh, sw = img.shape[:2]
     dw, dh, isx, isy = _sizes(img.shape, dsize, fx, fy)

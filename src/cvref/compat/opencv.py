@@ -50,6 +50,7 @@ from cvref.compat._opencv_estimation import *  # noqa: F403 (estimateAffine2D, f
 from cvref.compat._opencv_estimation import __all__ as _estimation_all
 from cvref.compat._opencv_geometry import *  # noqa: F403 (warps, maps, INTER_*/BORDER_* codes)
 from cvref.compat._opencv_geometry import __all__ as _geometry_all
+from cvref.compat._opencv_mat import check_mat
 from cvref.compat._opencv_resize import *  # noqa: F403 (resize)
 from cvref.compat._opencv_resize import __all__ as _resize_all
 from cvref.intensity import apply_lut
@@ -109,7 +110,7 @@ _SIMD_F32 = 32
 
 
 def _image(src: ArrayLike, name: str = "src") -> NDArray:
-    return check_image(src, name, dtypes=SUPPORTED_DTYPES)
+    return check_mat(src, name)
 
 
 def _depth(dtype: int | None, default: np.dtype) -> np.dtype:
@@ -185,10 +186,8 @@ def LUT(src: ArrayLike, lut: ArrayLike, dst: NDArray | None = None) -> NDArray:
     -------
     ndarray, shape of `src` ((H, W, 1) gives (H, W)), dtype of `lut`
     """
-    img = check_image(src, "src", dtypes=(np.uint8, np.uint16))
+    img = check_mat(src, "src", dtypes=(np.uint8, np.uint16))
     table = check_array(lut, "lut", dtypes=SUPPORTED_DTYPES)
-    if img.ndim == 3 and img.shape[2] == 1:
-        img = img[..., 0]
     channels = 1 if img.ndim == 2 else img.shape[2]
     lut_channels = table.shape[2] if table.ndim == 3 else 1
     levels = 256 if img.dtype == np.uint8 else 65536
@@ -320,7 +319,7 @@ def bitwise_not(
 def _operand(value: Any, like: NDArray, name: str) -> tuple[NDArray, bool]:
     """(the operand as an array broadcastable to `like`, whether it was a scalar)."""
     if isinstance(value, np.ndarray):
-        arr = check_image(value, name, dtypes=SUPPORTED_DTYPES)
+        arr = check_mat(value, name)
         if arr.shape == like.shape:
             return arr, False
         if arr.ndim == 2 and like.ndim == 3 and arr.shape == like.shape[:2]:
