@@ -93,6 +93,9 @@ def test_clahe_keeps_shape_and_dtype(img, ty, tx, c):
     out = clahe(img, clip_limit=c, tiles=(ty, tx))
     assert out.shape == img.shape
     assert out.dtype == img.dtype
+    # (H, W, 1) is the same gray image (it failed to unpack its shape)
+    again = clahe(img[..., None], clip_limit=c, tiles=(ty, tx))
+    np.testing.assert_array_equal(again, out[..., None])
 
 
 def test_equalisation_reference_values():

@@ -155,8 +155,8 @@ def clahe(
 
     Parameters
     ----------
-    image : (H, W) ndarray of uint8 or uint16
-        Gray image.
+    image : (H, W) or (H, W, 1) ndarray of uint8 or uint16
+        Gray image; the result has its shape.
     clip_limit : float, optional
         Clip height as a multiple of the mean bin count ``area / L`` (OpenCV's
         ``clipLimit``); <= 0 disables clipping (plain tiled equalisation). Default 2.
@@ -207,6 +207,8 @@ def clahe(
     img = check_image(image, dtypes=INTEGER_DTYPES, channels=1)
     grid = _tiles(tiles)
     limit = check_real(clip_limit, "clip_limit")
+    if img.ndim == 3:  # (H, W, 1): the plane's result, in the image's shape
+        return clahe(img[..., 0], clip_limit=limit, tiles=grid)[..., None]
     counts, th, tw = tile_histograms(img, grid)
     counts = clip_histograms(counts, limit, th * tw)
     levels = counts.shape[1]
