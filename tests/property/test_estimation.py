@@ -52,6 +52,18 @@ def test_least_squares_does_not_depend_on_point_order(seed, name, n):
     np.testing.assert_allclose(m1, m2, rtol=1e-9, atol=1e-9 * np.abs(m1).max())
 
 
+@settings(max_examples=25)
+@given(seeds, st.sampled_from(sorted(FITS)), st.integers(6, 40))
+def test_estimates_do_not_depend_on_memory_layout(seed, name, n):
+    # Fortran-ordered and strided points gave results 1.8e-15 apart (BLAS on the layout)
+    fit, kind = FITS[name]
+    p, q = scene(kind, n, "noisy", seed)
+    m = fit(p, q).matrix
+    wide = np.repeat(p, 2, axis=1)[:, ::2]  # a strided view of the same values
+    for src, dst in ((np.asfortranarray(p), np.asfortranarray(q)), (wide, q)):
+        np.testing.assert_array_equal(fit(src, dst).matrix, m)
+
+
 @settings(max_examples=10)
 @given(seeds, st.sampled_from(["affine", "similarity", "rigid", "homography"]), st.integers(0, 9))
 def test_robust_same_seed_same_result(seed, model, rng_seed):

@@ -227,7 +227,7 @@ def check_points(
         raise ShapeError(f"{name} must be (N, 2) as (x, y), got shape {arr.shape}")
     if arr.shape[0] < min_count:
         raise ShapeError(f"{name} needs at least {min_count} point(s), got {arr.shape[0]}")
-    out = arr.astype(np.float64)
+    out = arr.astype(np.float64, order="C")
     if not np.all(np.isfinite(out)):
         bad = int(np.flatnonzero(~np.isfinite(out).all(axis=1))[0])
         raise ValueError(f"{name} must be finite, point {bad} is {arr[bad].tolist()}")
@@ -278,7 +278,7 @@ def check_matrix(
     if tuple(arr.shape) not in [tuple(s) for s in shapes]:
         want = " or ".join(f"{r}x{c}" for r, c in shapes)
         raise ShapeError(f"{name} must be {want}, got shape {arr.shape}")
-    out = arr.astype(np.float64)
+    out = arr.astype(np.float64, order="C")
     if not np.all(np.isfinite(out)):
         raise ValueError(f"{name} must be finite, got {arr.tolist()}")
     if invertible:

@@ -20,7 +20,7 @@ def _points3(points: ArrayLike, name: str = "points") -> NDArray[np.float64]:
     arr = check_array(points, name, allow_empty=True)
     if arr.dtype == np.bool_ or arr.ndim != 2 or arr.shape[1] != 3:
         raise ShapeError(f"{name} must be (N, 3) as (X, Y, Z), got shape {arr.shape}")
-    out = arr.astype(np.float64)
+    out = arr.astype(np.float64, order="C")
     if not np.all(np.isfinite(out)):
         bad = int(np.flatnonzero(~np.isfinite(out).all(axis=1))[0])
         raise ValueError(f"{name} must be finite, point {bad} is {arr[bad].tolist()}")

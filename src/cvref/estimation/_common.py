@@ -8,7 +8,7 @@ from numpy.typing import ArrayLike, NDArray
 from cvref._core.errors import DegenerateInputError, ShapeError
 from cvref._core.validate import check_array
 
-__all__ = ["check_pair", "collinear", "first_duplicate", "reprojection_residuals"]
+__all__ = ["check_pair", "collinear", "first_duplicate", "reprojection_residuals", "residuals"]
 
 #: Relative size below which a singular value counts as zero (points on a line).
 COLLINEAR_RTOL = 1e-10
@@ -23,7 +23,7 @@ def _points(points: ArrayLike, name: str) -> NDArray[np.float64]:
             f"{name} must be (N, 2) as (x, y) or (N, 3) homogeneous (x, y, w), got shape "
             f"{arr.shape}"
         )
-    pts = arr.astype(np.float64)
+    pts = arr.astype(np.float64, order="C")
     if not np.all(np.isfinite(pts)):
         k = int(np.flatnonzero(~np.isfinite(pts).all(axis=1))[0])
         raise ValueError(f"{name} must be finite, point {k} is {arr[k].tolist()}")
@@ -106,22 +106,48 @@ def require_spread(points: NDArray[np.float64], name: str, what: str) -> None:
         )
 
 
-def reprojection_residuals(matrix: NDArray[np.float64], src: ArrayLike, dst: ArrayLike) -> NDArray:
+def reprojection_residuals(matrix: ArrayLike, src: ArrayLike, dst: ArrayLike) -> NDArray:
     """Euclidean distances ``|M(src_i) - dst_i|`` (inf for a point mapped to infinity).
 
     Parameters
     ----------
-    matrix : (3, 3) or (B, 3, 3) ndarray
-        Maps src to dst; a stack gives one row of residuals per matrix.
-    src, dst : (N, 2) ndarray
-        Corresponding points.
+    matrix : (2, 3), (3, 3) or (B, 3, 3) array_like
+        Maps src to dst (a 2x3 is affine); a stack gives one row of residuals per
+        matrix.
+    src, dst : (N, 2) array_like
+        Corresponding points (or (N, 3) homogeneous).
 
     Returns
     -------
     (N,) or (B, N) ndarray of float64
+
+    Raises
+    ------
+    ShapeError
+        If `matrix` or the points have the wrong shape, or their counts differ.
+    ValueError
+        If a matrix entry or a point is not finite.
+
+    Examples
+    --------
+    >>> reprojection_residuals([[1, 0, 1], [0, 1, 0]], [[0, 0], [2, 2]], [[1, 0], [3, 5]]).tolist()
+    [0.0, 3.0]
     """
-    p = np.asarray(src, dtype=np.float64)
-    q = np.asarray(dst, dtype=np.float64)
+    p, q = check_pair(src, dst, 0, "reprojection_residuals")
+    m = check_array(matrix, "matrix", ndim=(2, 3))
+    if m.shape == (2, 3):
+        m = np.vstack([m, [0.0, 0.0, 1.0]])
+    if m.shape[-2:] != (3, 3):
+        raise ShapeError(f"matrix must be (2, 3), (3, 3) or (B, 3, 3), got shape {m.shape}")
+    if not np.all(np.isfinite(m)):
+        raise ValueError("matrix must be finite, got an entry that is NaN or infinite")
+    return residuals(m, p, q)
+
+
+def residuals(
+    matrix: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """`reprojection_residuals` of checked (3, 3) or (B, 3, 3) matrices and (N, 2) points."""
     m = np.asarray(matrix, dtype=np.float64)[..., None]  # each entry against all points
     x, y = p[:, 0], p[:, 1]
     u = m[..., 0, 0, :] * x + m[..., 0, 1, :] * y + m[..., 0, 2, :]

@@ -7,7 +7,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.errors import DegenerateInputError, ShapeError
 from cvref._core.validate import check_array
-from cvref.estimation._common import check_pair, reprojection_residuals, require_spread
+from cvref.estimation._common import check_pair, require_spread, residuals
 from cvref.geometry import Transform
 
 __all__ = ["affine_from_points", "estimate_affine", "estimate_rigid", "estimate_similarity"]
@@ -22,7 +22,7 @@ def _result(
 ) -> Transform | tuple[Transform, NDArray[np.float64]]:
     t = Transform(matrix, kind)
     if return_residuals:
-        return t, reprojection_residuals(t.matrix, src, dst)
+        return t, residuals(t.matrix, src, dst)
     return t
 
 

@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from cvref._core.errors import DegenerateInputError
 from cvref._core.validate import check_choice, check_real
-from cvref.estimation._common import check_pair, reprojection_residuals
+from cvref.estimation._common import check_pair, residuals
 from cvref.estimation._homography import (
     _NULLITY_RTOL,
     dlt,
@@ -288,7 +288,7 @@ def _finish(
                 fit = _refit(model, p[inliers], q[inliers])
             except DegenerateInputError:
                 break
-            again = reprojection_residuals(fit, p, q) <= threshold
+            again = residuals(fit, p, q) <= threshold
             if np.count_nonzero(again) < np.count_nonzero(inliers):
                 break  # the refit explains fewer points: keep the sample's model
             best, settled, inliers = fit, bool(np.array_equal(again, inliers)), again
@@ -396,7 +396,7 @@ def ransac(
                 break
             if bounds is not None and bounds[row] < best_count:
                 continue
-            r = reprojection_residuals(hs[b], p, q)
+            r = residuals(hs[b], p, q)
             inl = r <= thr
             count = int(np.count_nonzero(inl))
             if count < best_count:
@@ -476,7 +476,7 @@ def lmeds(
     for start in range(0, needed, _CHUNK):
         idx = _samples(gen, n, m, min(_CHUNK, needed - start))
         hs, valid = _candidates(model, p[idx], q[idx])
-        meds = np.median(reprojection_residuals(hs[valid], p, q) ** 2, axis=1)
+        meds = np.median(residuals(hs[valid], p, q) ** 2, axis=1)
         for h, med in zip(hs[valid], meds.tolist(), strict=True):
             if med < best_med:
                 best, best_med = h, med
@@ -484,5 +484,5 @@ def lmeds(
         raise _no_model(model, n, needed)
     extra = 1 + 5 / (n - m) if n > m else 1.0
     thr = max(1e-3, 2.5 * 1.4826 * extra * math.sqrt(best_med))
-    inl = reprojection_residuals(best, p, q) <= thr
+    inl = residuals(best, p, q) <= thr
     return _finish(model, p, q, best, inl, thr, refine, needed)
