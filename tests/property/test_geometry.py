@@ -255,6 +255,22 @@ def test_memory_of_a_4k_rgb_warp_is_input_output_and_a_bounded_band():
 # --- resize --------------------------------------------------------------------------
 
 
+@given(st.integers(1, 12), st.integers(1, 12), st.data())
+def test_area_resize_spreads_an_infinite_pixel_over_its_area_only(h, w, data):
+    # zero-overlap taps multiplied inf by 0 and put NaN in pixels that do not cover it
+    rows, cols = data.draw(st.integers(1, 2 * h)), data.draw(st.integers(1, 2 * w))
+    i, j = data.draw(st.integers(0, h - 1)), data.draw(st.integers(0, w - 1))
+    img = np.ones((h, w))
+    img[i, j] = np.inf
+    out = g.resize(img, (rows, cols), interpolation="area")
+    assert not np.isnan(out).any() or rows > h or cols > w  # enlarging interpolates
+    if rows <= h and cols <= w:
+        sy, sx = h / rows, w / cols
+        cover_r = [(r * sy < i + 1) and ((r + 1) * sy > i) for r in range(rows)]
+        cover_c = [(c * sx < j + 1) and ((c + 1) * sx > j) for c in range(cols)]
+        np.testing.assert_array_equal(np.isinf(out), np.outer(cover_r, cover_c))
+
+
 @given(images(dtypes=ALL, channels=(1, 2, 3, 4)), st.sampled_from(g.RESIZE_METHODS))
 def test_resize_by_one_is_the_identity(img, method):
     np.testing.assert_array_equal(g.resize(img, img.shape[:2], interpolation=method), img)

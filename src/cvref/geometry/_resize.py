@@ -20,6 +20,8 @@ from cvref.geometry import _sampling as sm
 __all__ = ["RESIZE_METHODS", "resize"]
 
 RESIZE_METHODS = ("nearest", "nearest-exact", "bilinear", "area", "bicubic", "lanczos4")
+#: Longest side a `scale` may produce (OpenCV's int sizes).
+_MAX_SIDE = 2**31 - 1
 
 
 def _axis(
@@ -70,6 +72,10 @@ def _size_and_scale(
         raise ShapeError(f"scale must be a number or (fy, fx), got shape {arr.shape}")
     fy, fx = (check_real(v, "scale", positive=True) for v in np.broadcast_to(arr, (2,)))
     r, c = max(1, round(rows * fy)), max(1, round(cols * fx))
+    if max(r, c) > _MAX_SIDE:
+        raise ValueError(
+            f"scale {scale!r} gives a {r} x {c} result; a side may be at most {_MAX_SIDE}"
+        )
     return (r, c), (1 / fy, 1 / fx)
 
 
@@ -133,7 +139,10 @@ def resize(
     ==============  ===========================================================
 
     Taps outside the source are clamped to the edge (replicate). No
-    anti-aliasing filter is applied when shrinking: use "area" to average.
+    anti-aliasing filter is applied when shrinking: use "area" to average. Area
+    weights that are zero (a source pixel outside the destination pixel's area)
+    contribute nothing, so an infinite pixel reaches only the pixels covering it;
+    in the other methods a zero weight times an infinity is NaN, as in OpenCV.
 
     `output_shape` versus `scale`: with ``output_shape=(r, c)`` the scale is
     s = H / r exactly, so the first and last destination pixels cover the edges
@@ -197,6 +206,9 @@ def resize(
 
     info = np.iinfo(img.dtype) if img.dtype.kind in "ui" else None
     convex = method in ("bilinear", "area")  # non-negative weights summing to 1
+    # "area": a tap outside a pixel's area adds nothing, not even an infinite value
+    ynz = [w != 0 for w in wyk] if method == "area" else None
+    xnz = [w != 0 for w in wxc] if method == "area" else None
     last = len(wxc) - 1  # weighted methods have at least 2 taps
     n_max = min(step, rows)
     buf = sm.Scratch()  # band buffers, allocated once: fresh memory costs more than maths
@@ -206,7 +218,9 @@ def resize(
         vterm_buf = buf.get("term", n_max * row_len).reshape(n_max, row_len)
         acc_buf = buf.get("acc", n_max * cols * chans).reshape(n_max, cols * chans)
         hterm_buf = buf.get("hterm", n_max * cols * chans).reshape(n_max, cols * chans)
-    with sm.small_ufunc_buffer():  # row-weight broadcasts are 3x faster with it
+    # the ufunc buffer: row-weight broadcasts are 3x faster with it; errstate: infinite
+    # pixels times zero weights (bicubic, Lanczos) give NaN, as the sums define
+    with sm.small_ufunc_buffer(), np.errstate(invalid="ignore", over="ignore"):
         for r0 in range(0, rows, step):
             r1 = min(rows, r0 + step)
             n = r1 - r0
@@ -221,17 +235,23 @@ def resize(
             for k, (index, weight) in enumerate(zip(ky, wyk, strict=True)):
                 pick(index[r0:r1], picked)
                 np.multiply(picked, weight[r0:r1], out=band if k == 0 else term)
-                if k:
+                if k and ynz is None:
                     band += term
+                elif k:
+                    np.add(band, term, out=band, where=ynz[k][r0:r1])
             band3 = band.reshape(n, width, chans)
             acc, term = acc_buf[:n], hterm_buf[:n]
             for k, (index, weight) in enumerate(zip(kx, wxc, strict=True)):
                 part = acc if k == 0 else term
                 np.take(band3, index, axis=1, out=part.reshape(n, cols, chans), mode="clip")
                 part *= weight
-                if k and (k < last or info is not None):
+                if k and xnz is not None:
+                    np.add(acc, term, out=acc, where=xnz[k])
+                elif k and (k < last or info is not None):
                     acc += term
-            if info is None:  # the last sum in float64 straight into the output
+            if info is None and xnz is not None:
+                np.copyto(dst[r0:r1], acc, casting="same_kind")
+            elif info is None:  # the last sum in float64 straight into the output
                 np.add(acc, term, out=dst[r0:r1], casting="same_kind")
             elif convex:  # within [min, max] of the source up to a few ulps: rint stays in range
                 np.rint(acc, out=dst[r0:r1], casting="unsafe")
