@@ -62,7 +62,8 @@ def check_array(
     if dtypes is not None and arr.dtype not in [np.dtype(d) for d in dtypes]:
         raise TypeError(
             f"{name} must have dtype {dtype_names(dtypes)}, got {arr.dtype}; "
-            f"convert it first, e.g. with cvref.intensity.convert_dtype({name}, np.float64)"
+            f"convert it first, e.g. with cvref.intensity.convert_dtype({name}, "
+            f"np.{np.dtype(dtypes[0]).name})"
         )
     if ndim is not None:
         allowed = (ndim,) if isinstance(ndim, int) else tuple(ndim)

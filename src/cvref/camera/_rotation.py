@@ -45,6 +45,10 @@ def _ratios(theta: float) -> tuple[float, float, float, float]:
     )
 
 
+#: Largest rotation angle (rad) accepted: theta**4 must stay finite in float64.
+_MAX_ANGLE = 1e75
+
+
 def _skew(v: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
 
@@ -98,6 +102,11 @@ def rotation_from_axis_angle(
     [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
     """
     r = _vector(rvec, "rvec")
+    if math.hypot(*r) > _MAX_ANGLE:  # the ratios below divide by theta**4
+        raise ValueError(
+            f"rvec's angle {math.hypot(*r):.3g} rad is beyond {_MAX_ANGLE:g}; "
+            "reduce it modulo 2 pi first"
+        )
     theta = math.sqrt(float(r @ r))
     a, b, c, d = _ratios(theta)
     rx = _skew(r)

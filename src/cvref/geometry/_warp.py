@@ -90,6 +90,10 @@ _PARAMS = {
 
 
 def _output(image: NDArray, output_shape: object, out: NDArray | None) -> NDArray:
+    if out is not None and not isinstance(out, np.ndarray):
+        raise TypeError(f"out must be an ndarray or None, got {type(out).__name__}")
+    if out is not None and not out.flags.writeable:
+        raise ValueError("out must be writeable, got a read-only array")
     if output_shape is None:
         shape = image.shape[:2] if out is None else out.shape[:2]
     else:
@@ -97,8 +101,8 @@ def _output(image: NDArray, output_shape: object, out: NDArray | None) -> NDArra
     full = (*shape, *image.shape[2:])
     if out is None:
         return np.zeros(full, image.dtype)
-    if not isinstance(out, np.ndarray) or out.shape != full or out.dtype != image.dtype:
-        got = f"{out.dtype}{list(out.shape)}" if isinstance(out, np.ndarray) else type(out).__name__
+    if out.shape != full or out.dtype != image.dtype:
+        got = f"{out.dtype}{list(out.shape)}"
         raise ShapeError(f"out must be a {image.dtype} array of shape {full}, got {got}")
     return out
 
