@@ -128,7 +128,8 @@ def _row_length(x: NDArray) -> int:
     packed = x.strides[-1] == x.itemsize and (
         x.ndim == 2 or x.strides[1] == x.itemsize * x.shape[2]
     )
-    if x.flags.c_contiguous or not packed or x.shape[0] == 1:
+    # cv2 copies arrays it cannot wrap (negative strides): those are continuous too
+    if x.flags.c_contiguous or not packed or x.shape[0] == 1 or x.strides[0] < 0:
         return x.size
     return per_row
 

@@ -1,4 +1,5 @@
-"""An (H, W, 1) array is a one-channel Mat: the OpenCV profile returns what cv2 returns."""
+"""The OpenCV profile on arrays that are not plain (H, W[, C]) C-ordered images: an
+(H, W, 1) array is a one-channel Mat, and views give what cv2 gives on them."""
 
 from __future__ import annotations
 
@@ -41,3 +42,26 @@ def test_one_channel_axis_gives_cv2s_shape_and_values(name):
         cv2.ipp.setUseIPP(True)
     assert got.shape == want.shape
     np.testing.assert_array_equal(got, want)
+
+
+def _views(a: np.ndarray) -> dict[str, np.ndarray]:
+    return {
+        "reversed rows": a[::-1].copy()[::-1],  # cv2 copies it: one continuous row
+        "column step": np.repeat(a, 2, axis=1)[:, ::2],
+        "region of interest": np.pad(a, ((0, 0), (0, 5)))[:, : a.shape[1]],  # row by row
+    }
+
+
+@pytest.mark.parametrize("dtype", ["uint8", "float32", "float64"])
+@pytest.mark.parametrize("view", ["reversed rows", "column step", "region of interest"])
+def test_views_give_cv2s_values(dtype, view):
+    # reversed views used to be treated as separate rows (a 1-ulp difference in addWeighted)
+    rng = np.random.default_rng(7)
+    a = (rng.random((6, 13)) * 200).astype(dtype)
+    v = _views(a)[view]
+    for name, call in {
+        "addWeighted": lambda m: m.addWeighted(v, 0.3, v, 0.7, 1),
+        "convertScaleAbs": lambda m: m.convertScaleAbs(v, alpha=1.3, beta=-7),
+        "multiply": lambda m: m.multiply(v, v, scale=0.01),
+    }.items():
+        np.testing.assert_array_equal(call(cvc), call(cv2), err_msg=name)
