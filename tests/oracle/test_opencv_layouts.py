@@ -65,3 +65,31 @@ def test_views_give_cv2s_values(dtype, view):
         "multiply": lambda m: m.multiply(v, v, scale=0.01),
     }.items():
         np.testing.assert_array_equal(call(cvc), call(cv2), err_msg=name)
+
+
+@pytest.mark.parametrize("code", [0, 1, 2, 3, 4, 5, 6, 7, 10, 11, 36, 37, 82, 83])
+@pytest.mark.parametrize("channels", [3, 4])
+def test_cvtcolor_takes_three_or_four_source_channels_like_cv2(code, channels):
+    # OpenCV accepts BGR or BGRA for every code from BGR(A)/RGB(A), whatever its name
+    rng = np.random.default_rng(code)
+    for dtype, top in (("uint8", 256), ("uint16", 65536), ("float32", 1.2)):
+        for width in (3, 8, 17, 65):
+            x = (rng.random((5, width, channels)) * top).astype(dtype)
+            for ipp in (True, False):
+                cv2.ipp.setUseIPP(ipp)
+                try:
+                    want = cv2.cvtColor(x, code)
+                finally:
+                    cv2.ipp.setUseIPP(True)
+                got = cvc.cvtColor(x, code, ipp=ipp)
+                assert got.shape == want.shape
+                np.testing.assert_array_equal(got, want)
+
+
+@pytest.mark.parametrize("code", [0, 4, 5, 8, 9])
+def test_cvtcolor_rejects_float64_swaps_like_cv2(code):
+    x = np.zeros((4, 4) if code in (8, 9) else (4, 4, 3))
+    with pytest.raises(cv2.error):
+        cv2.cvtColor(x, code)
+    with pytest.raises(TypeError, match="float64"):
+        cvc.cvtColor(x, code)

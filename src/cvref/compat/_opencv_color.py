@@ -142,15 +142,18 @@ COLOR_BGR2HSV_FULL, COLOR_RGB2HSV_FULL, COLOR_BGR2HLS_FULL, COLOR_RGB2HLS_FULL =
 COLOR_HSV2BGR, COLOR_HSV2RGB, COLOR_HLS2BGR, COLOR_HLS2RGB = 54, 55, 60, 61
 COLOR_HSV2BGR_FULL, COLOR_HSV2RGB_FULL, COLOR_HLS2BGR_FULL, COLOR_HLS2RGB_FULL = 70, 71, 72, 73
 
-# code -> (source channels, whether the source is BGR-ordered)
-_TO_GRAY = {6: (3, True), 7: (3, False), 10: (4, True), 11: (4, False)}
-_SWAPS = {  # code -> (source channels, output channel indices, add alpha)
-    0: (3, (0, 1, 2), True),
-    1: (4, (0, 1, 2), False),
-    2: (3, (2, 1, 0), True),
-    3: (4, (2, 1, 0), False),
-    4: (3, (2, 1, 0), False),
-    5: (4, (2, 1, 0, 3), False),
+# OpenCV takes 3 or 4 source channels for every code from BGR(A)/RGB(A), whatever the
+# code's name says (a fourth channel is alpha: ignored, or copied to a 4-channel result)
+_COLOUR_SRC = (3, 4)
+# code -> whether the source is BGR-ordered
+_TO_GRAY = {6: True, 7: False, 10: True, 11: False}
+_SWAPS = {  # code -> (order of the first three channels, output channels)
+    0: ((0, 1, 2), 4),
+    1: ((0, 1, 2), 3),
+    2: ((2, 1, 0), 4),
+    3: ((2, 1, 0), 3),
+    4: ((2, 1, 0), 3),
+    5: ((2, 1, 0), 4),
 }
 _FORWARD = {36: ("ycrcb", True), 37: ("ycrcb", False), 82: ("yuv", True), 83: ("yuv", False)}
 _INVERSE = {38: ("ycrcb", True), 39: ("ycrcb", False), 84: ("yuv", True), 85: ("yuv", False)}
@@ -172,10 +175,12 @@ def _sat(x: NDArray[np.int64], dtype: np.dtype) -> NDArray:
     return np.clip(x, info.min, info.max).astype(dtype)
 
 
-def _channels(img: NDArray, want: int, code: int) -> None:
+def _channels(img: NDArray, want: int | tuple[int, ...], code: int) -> None:
+    allowed = (want,) if isinstance(want, int) else want
     n = 1 if img.ndim == 2 else img.shape[-1]
-    if n != want:
-        raise ShapeError(f"cvtColor code {code} needs a {want}-channel src, got shape {img.shape}")
+    if n not in allowed:
+        need = " or ".join(str(c) for c in allowed)
+        raise ShapeError(f"cvtColor code {code} needs a {need}-channel src, got shape {img.shape}")
 
 
 def _fma_a(x0: NDArray, x1: NDArray, x2: NDArray, k: tuple[np.float32, ...]) -> NDArray:
@@ -266,7 +271,12 @@ def cvtColor(
     Raises
     ------
     TypeError
-        For float64 with gray, YCrCb or YUV codes (OpenCV takes 8U, 16U, 32F).
+        For float64 with the gray, channel-order, GRAY2BGR(A), YCrCb or YUV codes
+        (OpenCV takes 8U, 16U, 32F there).
+    ShapeError
+        For a src with a channel count OpenCV refuses: every code from BGR(A)/RGB(A)
+        takes 3 or 4 channels (a fourth is alpha: ignored, or copied to a 4-channel
+        result; BGR2BGRA of a 3-channel src adds an opaque alpha).
     NotImplementedError
         For codes not emulated yet.
     """
@@ -274,14 +284,19 @@ def cvtColor(
     if img.size == 0:
         raise ShapeError(f"src must not be empty, got shape {img.shape}")
     code = int(code)
+    if img.dtype == np.float64 and (code in _SWAPS or code in (COLOR_GRAY2BGR, COLOR_GRAY2BGRA)):
+        raise TypeError(f"cvtColor code {code} takes uint8, uint16 or float32, got float64")
     if code in _SWAPS:
-        n, order, alpha = _SWAPS[code]
-        _channels(img, n, code)
+        order, dcn = _SWAPS[code]
+        _channels(img, _COLOUR_SRC, code)
         out = img[..., list(order)]
-        if alpha:
-            out = np.concatenate(
-                [out, np.full((*img.shape[:2], 1), dtype_max(img.dtype), img.dtype)], axis=-1
+        if dcn == 4:  # alpha: the source's, or opaque
+            alpha = (
+                img[..., 3:]
+                if img.shape[2] == 4
+                else np.full((*img.shape[:2], 1), dtype_max(img.dtype), img.dtype)
             )
+            out = np.concatenate([out, alpha], axis=-1)
         return _into(dst, np.ascontiguousarray(out))
     if code in (COLOR_GRAY2BGR, COLOR_GRAY2BGRA):
         _channels(img, 1, code)
@@ -293,11 +308,11 @@ def cvtColor(
     if img.dtype == np.float64 and (code in _TO_GRAY or code in _FORWARD or code in _INVERSE):
         raise TypeError(f"cvtColor code {code} takes uint8, uint16 or float32, got float64")
     if img.dtype == np.float32 and (code in _TO_GRAY or code in _FORWARD or code in _INVERSE):
-        _channels(img, _TO_GRAY[code][0] if code in _TO_GRAY else 3, code)
+        _channels(img, 3 if code in _INVERSE else _COLOUR_SRC, code)
         with np.errstate(invalid="ignore", over="ignore"):  # inf and NaN pass through
             # in row bands: the kernels' column rules depend on the width only
             if code in _TO_GRAY:
-                kernel = partial(_gray32, bgr=_TO_GRAY[code][1], ipp=ipp)
+                kernel = partial(_gray32, bgr=_TO_GRAY[code], ipp=ipp)
             elif code in _FORWARD:
                 kernel = partial(_forward32, kind=_FORWARD[code][0], bgr=_FORWARD[code][1])
             else:
@@ -306,13 +321,12 @@ def cvtColor(
             out = map_rows(img, kernel, np.float32, shape, raw=True)
             return _into(dst, out)
     if code in _TO_GRAY:
-        n, bgr = _TO_GRAY[code]
-        _channels(img, n, code)
-        return _into(dst, _gray_fixed(img, bgr))
+        _channels(img, _COLOUR_SRC, code)
+        return _into(dst, _gray_fixed(img, _TO_GRAY[code]))
     half_range = 128 if img.dtype == np.uint8 else 32768
     if code in _FORWARD:
         kind, bgr = _FORWARD[code]
-        _channels(img, 3, code)
+        _channels(img, _COLOUR_SRC, code)
         c = img.astype(np.int64)
         r, g, b = (c[..., 2], c[..., 1], c[..., 0]) if bgr else (c[..., 0], c[..., 1], c[..., 2])
         y = _descale(r * 4899 + g * 9617 + b * 1868, 14)
