@@ -14,30 +14,17 @@ from cvref.conformance._tiers import Close, Lsb
 from cvref.conformance.entries._common import CV
 from cvref.conformance.strategies import images
 
-# code -> (source channels, source dtypes)
-_CODES: dict[int, tuple[int, tuple[str, ...]]] = {
-    0: (3, ("uint8", "uint16", "float32")),  # BGR2BGRA
-    1: (4, ("uint8", "uint16", "float32")),  # BGRA2BGR
-    2: (3, ("uint8", "uint16", "float32")),  # BGR2RGBA
-    3: (4, ("uint8", "uint16", "float32")),  # BGRA2RGB
-    4: (3, ("uint8", "uint16", "float32")),  # BGR2RGB
-    5: (4, ("uint8", "uint16", "float32")),  # BGRA2RGBA
-    6: (3, ("uint8", "uint16", "float32")),  # BGR2GRAY
-    7: (3, ("uint8", "uint16", "float32")),  # RGB2GRAY
-    10: (4, ("uint8", "uint16", "float32")),  # BGRA2GRAY
-    11: (4, ("uint8", "uint16", "float32")),  # RGBA2GRAY
-    8: (1, ("uint8", "uint16", "float32")),  # GRAY2BGR
-    9: (1, ("uint8", "uint16", "float32")),  # GRAY2BGRA
-    36: (3, ("uint8", "uint16", "float32")),  # BGR2YCrCb
-    37: (3, ("uint8", "uint16", "float32")),  # RGB2YCrCb
-    38: (3, ("uint8", "uint16", "float32")),  # YCrCb2BGR
-    39: (3, ("uint8", "uint16", "float32")),  # YCrCb2RGB
-    82: (3, ("uint8", "uint16", "float32")),  # BGR2YUV
-    83: (3, ("uint8", "uint16", "float32")),  # RGB2YUV
-    84: (3, ("uint8", "uint16", "float32")),  # YUV2BGR
-    85: (3, ("uint8", "uint16", "float32")),  # YUV2RGB
+# code -> (source channel counts, source dtypes): every code from BGR(A)/RGB(A) takes 3
+# or 4 channels in OpenCV, whatever its name says
+_DEPTHS = ("uint8", "uint16", "float32")
+_CODES: dict[int, tuple[tuple[int, ...], tuple[str, ...]]] = {
+    **{c: ((3, 4), _DEPTHS) for c in (0, 1, 2, 3, 4, 5)},  # BGR(A) <-> RGB(A) orders
+    **{c: ((3, 4), _DEPTHS) for c in (6, 7, 10, 11)},  # BGR2GRAY, RGB2GRAY, BGRA/RGBA2GRAY
+    **{c: ((1,), _DEPTHS) for c in (8, 9)},  # GRAY2BGR, GRAY2BGRA
+    **{c: ((3, 4), _DEPTHS) for c in (36, 37, 82, 83)},  # to YCrCb / YUV
+    **{c: ((3,), _DEPTHS) for c in (38, 39, 84, 85)},  # from YCrCb / YUV
     **{
-        code: (1, ("uint8", "uint16"))
+        code: ((1,), ("uint8", "uint16"))
         for code in (46, 47, 48, 49, 139, 140, 141, 142, 86, 87, 88, 89)
     },
 }
@@ -95,7 +82,7 @@ def _cvtcolor_cases(draw: st.DrawFn, paths: str = "default") -> Case:
         return draw(_cie_cases({code: _CIE_EXACT[code]}))
     if code in _CODES:
         channels, dtypes = _CODES[code]
-        img = draw(images(dtypes=dtypes, channels=(channels,), overrange=True, nonfinite=True))
+        img = draw(images(dtypes=dtypes, channels=channels, overrange=True, nonfinite=True))
         return Case((img, code))
     dtypes: tuple[str, ...] = ("uint8", "float32")
     if paths == "ipp":
