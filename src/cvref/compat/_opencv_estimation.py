@@ -1131,10 +1131,10 @@ def findHomography(
 
 def _channels(src: ArrayLike, name: str) -> tuple[NDArray, int]:
     arr = check_array(src, name, ndim=(2, 3), allow_empty=True)
-    if arr.ndim != 3 or not (arr.shape[0] == 1 or arr.shape[1] == 1):
+    if arr.ndim != 3:
         raise ShapeError(
-            f"{name} must be a multi-channel point array (N, 1, C) or (1, N, C), got shape "
-            f"{arr.shape}; reshape (N, C) points with {name}.reshape(-1, 1, C)"
+            f"{name} must be a multi-channel point array (N, 1, C), (1, N, C) or (H, W, C), "
+            f"got shape {arr.shape}; reshape (N, C) points with {name}.reshape(-1, 1, C)"
         )
     return arr, arr.shape[2]
 
@@ -1144,7 +1144,7 @@ def perspectiveTransform(src: ArrayLike, m: ArrayLike, dst: NDArray | None = Non
 
     Parameters
     ----------
-    src : (N, 1, 2), (1, N, 2), (N, 1, 3) or (1, N, 3) ndarray of float32 or float64
+    src : (N, 1, 2), (1, N, 2) or (H, W, 2) ndarray of float32 or float64 (or 3 channels)
         Points as a multi-channel array (a plain (N, 2) array raises, as in OpenCV).
     m : (3, 3) or (4, 4) array_like
         The matrix for 2-D or 3-D points.
@@ -1185,8 +1185,8 @@ def transform(src: ArrayLike, m: ArrayLike, dst: NDArray | None = None) -> NDArr
     Parameters
     ----------
     src : (N, 1, C), (1, N, C) or (H, W, C) ndarray
-        A C-channel array (C = 1..4); uint8, uint16, float32 or float64.
-    m : (M, C) or (M, C + 1) array_like
+        A C-channel array (any C); uint8, uint16, float32 or float64.
+    m : (M, C) or (M, C + 1) array_like (any M)
         The matrix (the last column is an offset when it has C + 1 columns).
     dst : ignored
 
@@ -1209,10 +1209,8 @@ def transform(src: ArrayLike, m: ArrayLike, dst: NDArray | None = None) -> NDArr
         arr = arr[:, :, None]
     c = arr.shape[2]
     mat = check_array(m, "m", ndim=2).astype(np.float64)
-    if mat.shape[1] not in (c, c + 1) or not 1 <= mat.shape[0] <= 4:
-        raise ShapeError(
-            f"m must be (M, {c}) or (M, {c + 1}) with M <= 4 for {c}-channel src, got {mat.shape}"
-        )
+    if mat.shape[1] not in (c, c + 1) or mat.shape[0] < 1:
+        raise ShapeError(f"m must be (M, {c}) or (M, {c + 1}) for {c}-channel src, got {mat.shape}")
     rows = mat.shape[0]
     pts = arr.reshape(-1, c)
     if arr.dtype == np.float32 and c == 2 and mat.shape == (2, 3):

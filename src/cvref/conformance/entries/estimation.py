@@ -330,8 +330,8 @@ def _transform_cases(dtypes: tuple[str, ...], exact_path: bool) -> Any:
             if exact_path:
                 c, rows, cols = 2, 2, 3
             else:
-                c = draw(st.integers(1, 4))
-                rows = draw(st.integers(1, 4))
+                c = draw(st.integers(1, 6))  # OpenCV takes any channel count
+                rows = draw(st.integers(1, 6))
                 cols = c + draw(st.integers(0, 1))
                 if dt == np.float32 and (c, rows, cols) == (2, 2, 3):
                     cols = 2
@@ -379,7 +379,7 @@ register(
         variant="opencv-float64",
         tier=Close(rtol=1e-14, atol=1e-11),
         reason="float64: OpenCV's order of the multiply-adds is not reproduced (last bits; "
-        "measured 4.5e-13 absolute for outputs up to ~4000)",
+        "measured 1.8e-12 absolute for outputs up to ~6000 with up to 6 channels)",
     ),
     opencv_entry(
         "transform",
