@@ -93,3 +93,17 @@ def test_cvtcolor_rejects_float64_swaps_like_cv2(code):
         cv2.cvtColor(x, code)
     with pytest.raises(TypeError, match="float64"):
         cvc.cvtColor(x, code)
+
+
+def test_point_maps_take_any_grid_and_channel_count_like_cv2():
+    rng = np.random.default_rng(11)
+    grid = rng.random((4, 6, 2)).astype(np.float32)  # (H, W, 2), not only (N, 1, 2)
+    h = np.array([[1, 0.1, 2], [0.05, 1, 3], [0.001, 0.002, 1]])
+    np.testing.assert_array_equal(
+        cvc.perspectiveTransform(grid, h), cv2.perspectiveTransform(grid, h)
+    )
+    x = (rng.random((3, 5, 6)) * 255).astype(np.uint8)  # 6 channels to 8
+    m = rng.random((8, 7)) * 0.3
+    want, got = cv2.transform(x, m), cvc.transform(x, m)
+    assert got.shape == want.shape == (3, 5, 8)
+    assert np.abs(got.astype(int) - want.astype(int)).max() <= 1  # the uint8 entry's tier
