@@ -3,6 +3,8 @@ output dtypes, the transform objects' algebra and the cases not emulated."""
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -63,8 +65,8 @@ def test_not_emulated_cases_raise_clearly():
         ours.warp(img, lambda xy: xy)
     with pytest.raises(NotImplementedError, match="order 2"):
         ours.warp(img, np.eye(3), order=2)
-    with pytest.raises(NotImplementedError, match="anti_aliasing=False"):
-        ours.resize(img, (4, 4))
+    with pytest.raises(NotImplementedError, match="order 3"):
+        ours.resize(img, (4, 4), order=3)
     with pytest.raises(ValueError, match="mode"):
         ours.warp(img, np.eye(3), mode="mirror")
 
@@ -127,3 +129,94 @@ def test_clip_widens_to_cval_inside_the_output_range():
     m = np.array([[1.0, 0, -1.5], [0, 1, 0], [0, 0, 1]])
     want = transform.warp(img, m, order=3, cval=0, clip=True)
     np.testing.assert_array_equal(ours.warp(img, m, order=3, cval=0, clip=True), want)
+
+
+_MODES = ["constant", "edge", "symmetric", "reflect", "wrap"]
+
+
+@pytest.mark.parametrize("mode", _MODES)
+@pytest.mark.parametrize("dtype", [np.uint8, np.uint16, np.float32, np.float64])
+def test_resize_and_rescale_default_anti_aliasing(mode, dtype):
+    rng = np.random.default_rng(5)
+    img = (rng.random((23, 31, 3)) * (255 if dtype == np.uint8 else 1)).astype(dtype)
+    for out in (transform.resize(img, (7, 12), mode=mode), transform.resize(img, (9, 40))):
+        assert out.dtype == (np.float32 if dtype == np.float32 else np.float64)
+    for args in (((7, 12),), ((9, 40),), ((1, 1),)):
+        want = transform.resize(img, *args, mode=mode, cval=0.3)
+        got = ours.resize(img, *args, mode=mode, cval=0.3)
+        assert got.dtype == want.dtype
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-6)
+    for channel_axis in (None, -1):
+        want = transform.rescale(img, 0.37, mode=mode, channel_axis=channel_axis)
+        got = ours.rescale(img, 0.37, mode=mode, channel_axis=channel_axis)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-6)
+
+
+@pytest.mark.parametrize("mode", _MODES)
+@pytest.mark.parametrize("n", [1, 2, 3, 9])
+def test_anti_aliasing_gaussian_is_scipy_bit_for_bit(mode, n):
+    # impulses and random rows, kernels wider than the image included: the Gaussian
+    # pass, then order 0 (which picks samples unchanged), equals scikit-image exactly.
+    rng = np.random.default_rng(n)
+    for img in (np.eye(n, 2 * n + 1), rng.random((n, 3 * n + 2))):
+        for sigma in (0.0, 0.124, 0.126, 0.7, 1.1251, 3.3, (0.0, 2.0), (1.5, 0.3)):
+            kw = dict(order=0, mode=mode, cval=0.25, anti_aliasing=True)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                want = transform.resize(img, img.shape, anti_aliasing_sigma=sigma, **kw)
+                got = ours.resize(img, img.shape, anti_aliasing_sigma=sigma, **kw)
+            np.testing.assert_array_equal(got, want)
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.int16, np.uint16])
+def test_integer_order0_anti_aliasing_truncates_each_pass(dtype):
+    rng = np.random.default_rng(9)
+    img = rng.integers(0, 200, (17, 23, 3)).astype(dtype)
+    for mode in _MODES:
+        for sigma in (None, 0.9, (1.2, 0.0, 0.0)):
+            kw = dict(order=0, mode=mode, cval=0.3, anti_aliasing=True, anti_aliasing_sigma=sigma)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                want = transform.resize(img, (5, 9), **kw)
+                got = ours.resize(img, (5, 9), **kw)
+            assert got.dtype == want.dtype
+            np.testing.assert_array_equal(got, want)
+
+
+def test_anti_aliasing_errors_and_warning_match():
+    img = np.random.default_rng(1).random((20, 30))
+    for kw, exc in (
+        (dict(anti_aliasing_sigma=-1.0), ValueError),
+        (dict(anti_aliasing_sigma=(1.0, -0.5)), ValueError),
+        (dict(anti_aliasing_sigma=np.inf), OverflowError),
+    ):
+        with pytest.raises(exc) as want:
+            transform.resize(img, (10, 15), anti_aliasing=True, **kw)
+        with pytest.raises(exc) as got:
+            ours.resize(img, (10, 15), anti_aliasing=True, **kw)
+        assert str(got.value) == str(want.value)
+    with pytest.raises(ValueError, match="boolean"):
+        ours.resize(img > 0.5, (10, 15), anti_aliasing=True)
+    # a negative sigma is not looked at without anti-aliasing; NaN filters nothing
+    assert ours.resize(img, (10, 15), anti_aliasing=False, anti_aliasing_sigma=-1).shape == (10, 15)
+    np.testing.assert_array_equal(
+        ours.resize(img, (10, 15), anti_aliasing_sigma=np.nan),
+        ours.resize(img, (10, 15), anti_aliasing=False),
+    )
+    for shape, warns in (((10, 30), True), ((10, 29), False), ((10, 31), True)):
+        with warnings.catch_warnings(record=True) as want:
+            warnings.simplefilter("always")
+            transform.resize(img, shape, anti_aliasing=True, anti_aliasing_sigma=(1.0, 1.0))
+        with warnings.catch_warnings(record=True) as got:
+            warnings.simplefilter("always")
+            ours.resize(img, shape, anti_aliasing=True, anti_aliasing_sigma=(1.0, 1.0))
+        assert [str(w.message) for w in got] == [str(w.message) for w in want]
+        assert bool(got) == warns
+
+
+def test_anti_aliasing_is_off_when_nothing_is_downsized():
+    img = np.random.default_rng(2).random((6, 8))
+    np.testing.assert_array_equal(
+        ours.resize(img, (12, 8), anti_aliasing_sigma=2.0),
+        ours.resize(img, (12, 8), anti_aliasing=False),
+    )

@@ -17,13 +17,15 @@ homography classes, with scikit-image 0.26's conventions.
   to include `cval` when ``mode='constant'`` and `cval` lies within the output's
   range).
 - `resize` samples ``(d + 0.5) in / out - 0.5`` (the pixel-area convention of
-  ``cv2.resize``) with order 0 or 1; its anti-aliasing Gaussian and the spline
-  orders 2..5 (``scipy.ndimage``'s prefiltered B-splines) are not emulated and raise.
+  ``cv2.resize``) with order 0 or 1, after the anti-aliasing Gaussian of
+  ``scipy.ndimage.gaussian_filter`` when downsizing; the spline orders 2..5
+  (``scipy.ndimage``'s prefiltered B-splines) are not emulated and raise.
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from typing import Any
 
 import numpy as np
@@ -595,6 +597,106 @@ def _zoom_axis(x: NDArray, axis: int, out_n: int, order: int, mode: str, cval: f
     return np.moveaxis((1 - t) * v0 + t * v1, 0, axis)
 
 
+def _gaussian_kernel(sigma: float) -> NDArray[np.float64]:
+    """``scipy.ndimage``'s 1-D Gaussian: ``exp(-0.5 / sigma**2 * x**2)`` on the integers
+    ``|x| <= int(4 sigma + 0.5)``, divided by its sum."""
+    radius = int(4.0 * sigma + 0.5)
+    x = np.arange(-radius, radius + 1, dtype=np.float64)
+    w = np.exp(-0.5 / (sigma * sigma) * x**2)
+    return w / w.sum()
+
+
+def _gaussian_axis(x: NDArray, axis: int, sigma: float, mode: str, cval: float) -> NDArray:
+    """One pass of ``scipy.ndimage.gaussian_filter`` along `axis`, in `x`'s dtype.
+
+    Sums in float64 as scipy does (bit-exact, measured): the centre tap times its
+    weight, then the mirrored pairs ``(x[i - j] + x[i + j]) * w[j]`` from the outermost
+    ``j`` inwards; the result is cast to the dtype (integers truncate towards zero)."""
+    w = _gaussian_kernel(sigma)
+    r = len(w) // 2
+    moved = np.moveaxis(x, axis, 0)
+    n = moved.shape[0]
+
+    def tap(j: int) -> NDArray:
+        q, outside = _index(np.arange(n) + j, n, mode)
+        v = moved[q].astype(np.float64)
+        if mode == "constant":
+            v[outside] = cval
+        return v
+
+    acc = tap(0) * w[r]
+    for j in range(r, 0, -1):
+        acc += (tap(-j) + tap(j)) * w[r + j]
+    return np.moveaxis(acc.astype(x.dtype), 0, axis)
+
+
+def _anti_alias_sigmas(
+    sigma: Any, in_shape: tuple[int, ...], out_shape: tuple[int, ...]
+) -> NDArray[np.float64]:
+    """Per-axis sigmas: `sigma` broadcast to every axis (the channel axis included), or
+    ``max(0, (in / out - 1) / 2)`` by default; warns as scikit-image does when a sigma
+    > 0 falls on an axis that is not downsized."""
+    factors = np.array(in_shape, np.float64) / np.array(out_shape, np.float64)
+    if sigma is None:
+        return np.maximum(0.0, (factors - 1) / 2)
+    sigmas = np.atleast_1d(np.asarray(sigma, dtype=np.float64))
+    if sigmas.ndim != 1 or sigmas.size not in (1, len(in_shape)):
+        raise ValueError(
+            f"anti_aliasing_sigma must be a number or one per axis ({len(in_shape)}), got {sigma!r}"
+        )
+    if np.any(sigmas < 0):
+        raise ValueError("Anti-aliasing standard deviation must be greater than or equal to zero")
+    sigmas = np.broadcast_to(sigmas, factors.shape)
+    if np.any((sigmas > 0) & (factors <= 1)):
+        warnings.warn(
+            "Anti-aliasing standard deviation greater than zero but not down-sampling "
+            "along all axes",
+            UserWarning,
+            stacklevel=3,
+        )
+    return sigmas
+
+
+_RESIZE_PARAMS = """order : {None, 0, 1}
+        0 nearest (half up), 1 linear; None: 1 (0 for bool images).
+    mode : {'constant', 'edge', 'symmetric', 'reflect', 'wrap'}
+        Border rule of both the interpolation and the anti-aliasing filter.
+    cval : float
+        Value outside the image for 'constant'.
+    clip : bool
+        Clip to the input's range (widened to `cval` for 'constant' when `cval`
+        lies within the output's range); order 0 too, where only anti-aliasing
+        with 'constant' can leave the range.
+    preserve_range : bool
+        Keep integer images' values instead of scaling to [0, 1] (orders > 0).
+    anti_aliasing : bool, optional
+        Gaussian-filter before interpolating. None: True unless the image is bool,
+        or integer with order 0, or no axis is downsized.
+    anti_aliasing_sigma : float or sequence of float, optional
+        Standard deviation of the Gaussian, a number for every axis (the channel
+        axis included) or one per axis, >= 0. Default: ``max(0, (in / out - 1) / 2)``
+        per axis (0 on the channel axis, which is not resized)."""
+
+_RESIZE_NOTES = """The anti-aliasing filter is ``scipy.ndimage.gaussian_filter(image, sigma,
+    mode=m, cval=cval)`` with the truncation 4: per axis with sigma > 0, the kernel
+    ``w(x) = exp(-x**2 / (2 sigma**2)) / sum`` on the integers
+    ``|x| <= int(4 sigma + 0.5)``, applied axis after axis and each pass cast to the
+    working dtype (float32 stays float32). It runs on the float image of the
+    interpolation (``image / max`` unless `preserve_range`), or for integer images
+    with order 0 on the integers themselves (each pass truncated towards zero).
+    The border modes become scipy.ndimage's:
+
+    ===========  ==================
+    `mode`       ``scipy.ndimage``
+    ===========  ==================
+    'constant'   'constant'
+    'edge'       'nearest'
+    'symmetric'  'reflect'
+    'reflect'    'mirror'
+    'wrap'       'wrap'
+    ===========  =================="""
+
+
 def resize(
     image: ArrayLike,
     output_shape: tuple[int, ...],
@@ -606,17 +708,51 @@ def resize(
     anti_aliasing: bool | None = None,
     anti_aliasing_sigma: Any = None,
 ) -> NDArray:
-    """``skimage.transform.resize`` for order 0 or 1 without anti-aliasing.
+    """``skimage.transform.resize`` for order 0 or 1, with its anti-aliasing.
 
     Samples ``(d + 0.5) in / out - 0.5`` along each axis (``scipy.ndimage.zoom``
-    with ``grid_mode=True``), separably; a missing channel axis of `output_shape`
-    is kept.
+    with ``grid_mode=True``), separably, after a Gaussian filter when anti-aliasing.
+
+    Parameters
+    ----------
+    image : (H, W) or (H, W, C) ndarray
+        Input image.
+    output_shape : (rows, cols) or (rows, cols, channels)
+        A missing channel axis is kept.
+    %(params)s
+
+    Returns
+    -------
+    ndarray
+        float64 (float32 for float32 input) for order > 0; the input dtype for order 0.
 
     Raises
     ------
     NotImplementedError
-        For orders above 1, or anti-aliasing (the default when downsizing a non-bool
-        image with order > 0): pass ``anti_aliasing=False``.
+        For orders above 1 (scipy.ndimage's prefiltered splines).
+    ValueError
+        For anti-aliasing a bool image, or a negative `anti_aliasing_sigma`.
+
+    Warns
+    -----
+    UserWarning
+        When `anti_aliasing_sigma` is > 0 on an axis that is not downsized.
+
+    Notes
+    -----
+    %(notes)s
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> img = np.zeros((4, 4))
+    >>> img[1:3, 1:3] = 1.0
+    >>> resize(img, (2, 2))  # sigma 0.5 per axis, 'reflect' is scipy's 'mirror'
+    array([[0.30620432, 0.30620432],
+           [0.30620432, 0.30620432]])
+    >>> resize(img, (2, 2), anti_aliasing=False)
+    array([[0.25, 0.25],
+           [0.25, 0.25]])
     """
     img = check_array(image, "image", ndim=(2, 3))
     shape = tuple(int(s) for s in output_shape)
@@ -635,17 +771,26 @@ def resize(
             or (img.dtype.kind in "ui" and order == 0)
             or all(o >= i for o, i in zip(shape, img.shape, strict=True))
         )
-    if anti_aliasing:
-        raise NotImplementedError("anti-aliasing is not emulated: pass anti_aliasing=False")
+    if anti_aliasing and img.dtype == np.bool_:
+        raise ValueError("anti_aliasing must be False for boolean images")
     work = img if order == 0 else _to_float(img, preserve_range)
-    out = work.astype(np.float64)
+    filtered = work
+    if anti_aliasing:
+        sigmas = _anti_alias_sigmas(anti_aliasing_sigma, img.shape, shape)
+        for axis, sigma in enumerate(sigmas):
+            if sigma > 1e-15:  # NaN too is skipped, as by scipy
+                filtered = _gaussian_axis(filtered, axis, float(sigma), mode, cval)
+    out = filtered.astype(np.float64)
     for axis in range(img.ndim):
         if shape[axis] != img.shape[axis]:
             out = _zoom_axis(out, axis, shape[axis], order, mode, cval)
     out = out.astype(work.dtype) if work.dtype != np.float64 else out
-    if clip and order:
+    if clip:
         out = _clip(out, work, mode, cval)
     return out
+
+
+resize.__doc__ = resize.__doc__ % {"params": _RESIZE_PARAMS, "notes": _RESIZE_NOTES}
 
 
 def rescale(
@@ -662,7 +807,27 @@ def rescale(
     channel_axis: int | None = None,
 ) -> NDArray:
     """``skimage.transform.rescale``: `resize` to ``max(round(scale * shape), 1)``
-    (half to even) per axis; without ``channel_axis`` the colour axis scales too."""
+    (half to even) per axis; without ``channel_axis`` the colour axis scales too.
+
+    Parameters
+    ----------
+    image : (H, W) or (H, W, C) ndarray
+        Input image.
+    scale : float or sequence of float
+        Factor per spatial axis (every axis without `channel_axis`).
+    %(params)s
+    channel_axis : int, optional
+        The axis that is not scaled (nor, by default, filtered).
+
+    Returns
+    -------
+    ndarray
+        As `resize`.
+
+    Notes
+    -----
+    %(notes)s
+    """
     img = check_array(image, "image", ndim=(2, 3))
     spatial = img.ndim - (channel_axis is not None)
     scales = np.broadcast_to(np.asarray(scale, dtype=np.float64), (spatial,))
@@ -680,3 +845,6 @@ def rescale(
         anti_aliasing=anti_aliasing,
         anti_aliasing_sigma=anti_aliasing_sigma,
     )
+
+
+rescale.__doc__ = rescale.__doc__ % {"params": _RESIZE_PARAMS, "notes": _RESIZE_NOTES}

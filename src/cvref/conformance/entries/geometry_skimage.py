@@ -80,6 +80,43 @@ def _rescale_cases(draw: st.DrawFn) -> Case:
     return Case((img, draw(st.sampled_from([0.5, 0.7, 1.3, 2.0]))), kwargs)
 
 
+def _sigma(draw: st.DrawFn, ndim: int) -> Any:
+    """None (the default per axis), one sigma for every axis, or one per axis (some 0)."""
+    kind = draw(st.sampled_from(["default", "default", "scalar", "per-axis"]))
+    if kind == "default":
+        return None
+    if kind == "scalar":
+        return draw(st.floats(0, 3))
+    return tuple(draw(st.sampled_from([0.0, 0.3, 1.0, 2.2])) for _ in range(ndim))
+
+
+@st.composite
+def _antialias_cases(draw: st.DrawFn, rescale: bool) -> Case:
+    """Downsizing with the default ``anti_aliasing=None`` (the Gaussian is on unless the
+    image is integer with order 0) or ``True``, and default or explicit sigmas."""
+    img = draw(images(dtypes=_DTYPES, channels=(1, 3)))
+    kwargs: dict[str, Any] = {
+        "order": draw(st.sampled_from([0, 1])),
+        "mode": draw(st.sampled_from(_MODES)),
+        "cval": draw(st.sampled_from([0.0, 0.3, 1.0])),
+        "clip": draw(st.booleans()),
+        "preserve_range": draw(st.booleans()),
+        "anti_aliasing": draw(st.sampled_from([None, True])),
+    }
+    if rescale:
+        if img.ndim == 3 and draw(st.booleans()):
+            kwargs["channel_axis"] = -1
+        kwargs["anti_aliasing_sigma"] = _sigma(draw, img.ndim)
+        return Case((img, draw(st.floats(0.1, 1.0))), kwargs)
+    h, w = img.shape[:2]
+    if draw(st.booleans()):  # the rows downsized (unless h == 1), the columns either way
+        shape = (draw(st.integers(1, max(1, h - 1))), draw(st.integers(1, w + 2)))
+    else:
+        shape = (draw(st.integers(1, h + 2)), draw(st.integers(1, max(1, w - 1))))
+    kwargs["anti_aliasing_sigma"] = _sigma(draw, img.ndim)
+    return Case((img, shape), kwargs)
+
+
 @st.composite
 def _rotate_cases(draw: st.DrawFn, orders: tuple[int, ...]) -> Case:
     img = draw(images(dtypes=_DTYPES, channels=(1, 3)))
@@ -143,6 +180,23 @@ _CLOSE_REASON = (
     "max |d| about 3e-7 of the [0, 1] range"
 )
 
+_ANTIALIAS_REASON = (
+    "the Gaussian (scipy.ndimage.gaussian_filter's kernel and summation order) is "
+    "bit-exact and order 0 exact, integer order-0 passes truncated as scipy does; order 1 "
+    "blends as resize/skimage: measured over 3,000 random cases max |d| 6e-8 of the [0, 1] "
+    "range (float32, 1 ulp), 2.3e-15 (float64, uint8, uint16); thorough profile: 1.5e-11 "
+    "absolute on uint16 values kept by preserve_range"
+)
+_ANTIALIAS_EXAMPLES = (
+    Case((np.eye(9)[:, :7], (3, 2))),
+    Case((np.arange(60, dtype=np.uint8).reshape(6, 10), (2, 3)), {"order": 0}),
+    Case(
+        (np.arange(36, dtype=np.uint8).reshape(3, 4, 3), (1, 1)),
+        {"order": 0, "mode": "constant", "cval": 1.0, "anti_aliasing": True},
+    ),
+    Case((np.ones((1, 5)), (1, 2)), {"mode": "wrap", "anti_aliasing_sigma": (0.0, 3.0)}),
+)
+
 register(
     _transform_entry(
         "warp",
@@ -179,6 +233,21 @@ register(
         compat="rescale",
         tier=_CLOSE,
         reason="as resize/skimage: order 1 within 1e-7 of the range, order 0 exact",
+    ),
+    _transform_entry(
+        "resize",
+        lambda: _antialias_cases(False),
+        variant="skimage-antialias",
+        tier=_CLOSE,
+        reason=_ANTIALIAS_REASON,
+        examples=_ANTIALIAS_EXAMPLES,
+    ),
+    _transform_entry(
+        "rescale",
+        lambda: _antialias_cases(True),
+        variant="skimage-antialias",
+        tier=_CLOSE,
+        reason=_ANTIALIAS_REASON,
     ),
     _transform_entry(
         "rotate",
