@@ -33,10 +33,12 @@ def _img(shape=(7, 100), dtype=np.uint8, seed=0):
         {"dsize": None, "fx": 0.001, "fy": 1.0},  # empty output
         {"dsize": (0, 5)},
         {"dsize": (10, 10), "interpolation": 9},
+        {"dsize": (7, 12), "interpolation": 3, "src": np.zeros((12, 12, 5), np.uint8)},
     ],
 )
 def test_invalid_arguments_raise_where_cv2_does(kwargs):
-    img = _img()
+    kwargs = dict(kwargs)
+    img = kwargs.pop("src", _img())
     with pytest.raises(cv2.error):
         cv2.resize(img, **kwargs)
     with pytest.raises((ValueError, TypeError)):
@@ -107,3 +109,61 @@ def test_uint16_kernel_vertical_order(interpolation, width):
     for size in [(width, 83), (width + 5, 17), (3 * width, 61)]:
         ref = cv2.resize(img, size, interpolation=interpolation)
         assert np.array_equal(ours.resize(img, size, interpolation=interpolation), ref)
+
+
+def _random_cases(dtype, n, seed):
+    """`n` random (image, dsize, fx, fy) of 1 to 8 channels, both size forms."""
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        h, w = (int(v) for v in rng.integers(1, 40, 2))
+        cn = int(rng.integers(1, 9))
+        img = _img((h, w) if cn == 1 else (h, w, cn), dtype, int(rng.integers(1 << 30)))
+        if rng.random() < 0.5:
+            yield img, (int(rng.integers(1, 70)), int(rng.integers(1, 70))), 0, 0
+        else:
+            simple = [0.25, 1 / 3, 0.5, 2, 3]
+            fx, fy = (float(rng.choice([*simple, rng.uniform(0.2, 3)])) for _ in "xy")
+            yield img, None, max(fx, 0.51 / w), max(fy, 0.51 / h)
+
+
+@pytest.mark.parametrize("interpolation", [0, 1, 2, 3, 4, 5, 6])
+def test_float64_is_exact_for_every_interpolation(interpolation):
+    """float64 uses the float32 tables widened to double, double sums (first tap up)."""
+    for img, dsize, fx, fy in _random_cases(np.float64, 60, interpolation):
+        kw = {"fx": fx, "fy": fy, "interpolation": interpolation}
+        try:
+            ref = cv2.resize(img, dsize, **kw)
+        except cv2.error:  # INTER_AREA: a non-integer downscale of more than 4 channels
+            with pytest.raises(ValueError, match="at most 4 channels"):
+                ours.resize(img, dsize, **kw)
+            continue
+        assert np.array_equal(ours.resize(img, dsize, **kw), ref)
+
+
+@pytest.mark.parametrize("interpolation", [0, 2, 3, 4, 6])
+def test_float64_is_native_with_ipp_on_except_linear(interpolation):
+    cv2.ipp.setUseIPP(True)
+    for img, dsize, fx, fy in _random_cases(np.float64, 30, 10 + interpolation):
+        kw = {"fx": fx, "fy": fy, "interpolation": interpolation}
+        assert np.array_equal(ours.resize(img, dsize, **kw), cv2.resize(img, dsize, **kw))
+
+
+@pytest.mark.parametrize("ipp", [False, True])
+def test_uint16_linear_exact_is_16_16_fixed_point(ipp):
+    """uint16 INTER_LINEAR_EXACT: 16-bit weights, 16.16 then 32.32, half up; never IPP."""
+    cv2.ipp.setUseIPP(ipp)
+    rng = np.random.default_rng(1)
+    for img, dsize, fx, fy in _random_cases(np.uint16, 60, 2):
+        img = rng.integers(0, 65536, img.shape).astype(np.uint16)  # the full range
+        kw = {"fx": fx, "fy": fy, "interpolation": 5}
+        assert np.array_equal(ours.resize(img, dsize, **kw), cv2.resize(img, dsize, **kw))
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.uint16, np.float32, np.float64])
+@pytest.mark.parametrize("shape", [(12, 14, 5), (10, 7), (9, 15), (8, 6, 2), (6, 10, 4)])
+def test_area_2x2_rounding_and_sum_order(dtype, shape):
+    """2x2 cells: half up for 1, 3 or 4 channels (half even otherwise); float32 with 1
+    or 4 channels pairs the rows, one channel in groups of 4 whole cells only."""
+    img = _img(shape, dtype)
+    ref = cv2.resize(img, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA)
+    assert np.array_equal(ours.resize(img, None, fx=0.5, fy=0.5, interpolation=3), ref)

@@ -24,22 +24,33 @@ index, weight) per destination column and per destination row.
   one from the last tap down) for whole groups of 8 values of a row and the integer
   ``(sum + 2**21) >> 22`` for the last ``W C mod 8`` values. LANCZOS4: normalised
   Lanczos-4 weights, the integer formula everywhere.
-- uint8 LINEAR_EXACT: 8-bit weights, 8.8 then 16.16 fixed point, rounded half up.
+- LINEAR_EXACT: uint8 8-bit weights, 8.8 then 16.16 fixed point; uint16 16-bit
+  weights, 16.16 then 32.32; rounded half up. Floats fall back to LINEAR.
 - AREA: integer factors average whole cells (2x2 and 1, 3 or 4 channels: ``(sum +
   2) >> 2``; otherwise ``rne(sum * f32(1 / area))``), other downscales weight the
   box overlaps (float32), and upscaling is LINEAR with OpenCV's area coordinates.
+  Float 2x2 cells sum ``(p00 + p01) + (p10 + p11)`` for float32 with 1 or 4
+  channels (one channel: groups of 4 whole cells, the rest in row order), in row
+  order elsewhere; cells cut by the source edge divide the sum by the pixel count
+  in float32.
 - float32 and uint16: float32 weights and sums (no fused multiply-add), integer
   outputs rounded half to even and saturated. The CUBIC / LANCZOS4 vertical sums run
   from the last tap down over the first ``L - L % n`` values of a row (``L = W C``;
   float32: n = 4; uint16 CUBIC: n = 8), from the first tap up elsewhere and for
   uint16 LANCZOS4. Lanczos distances are float32 (``f32(a + 3) - k``), which differs
   from the double ones for sources ``f < 2``.
+- float64: the same float32 tables (coordinates, weights), widened to double; the
+  row buffer, the sums and the output are double, every vertical sum from the first
+  tap up. The exceptions are float32 too: integer-factor AREA multiplies by
+  ``f32(1 / area)`` and its edge cells round the sum to float32 before dividing.
 
-With IPP on (OpenCV's default, ``ipp=True``) OpenCV hands 8U CUBIC and 16U/32F
-LINEAR and CUBIC to Intel IPP, whose arithmetic is not public; this module computes
-OpenCV's own kernels there, which is what ``cv2.ipp.setUseIPP(False)`` gives, and the
-conformance entries ``resize/cv2-ipp-*`` measure the difference. LANCZOS4 gives the
-native results with IPP on too (measured for 8U, 16U and 32F).
+With IPP on (OpenCV's default, ``ipp=True``) OpenCV hands 8U CUBIC, 16U/32F LINEAR
+and CUBIC and 64F LINEAR (and LINEAR_EXACT, which falls back to it) to Intel IPP,
+whose arithmetic is not public; this module computes OpenCV's own kernels there,
+which is what ``cv2.ipp.setUseIPP(False)`` gives, and the conformance entries
+``resize/cv2-ipp-*`` measure the difference (64F LINEAR: max 1.8e-6 on [0, 1] data).
+LANCZOS4 gives the native results with IPP on too (measured for 8U, 16U, 32F and
+64F), and so do 64F CUBIC and 16U LINEAR_EXACT.
 """
 
 from __future__ import annotations
@@ -68,7 +79,7 @@ _NAMES = {
     5: "INTER_LINEAR_EXACT",
     6: "INTER_NEAREST_EXACT",
 }
-_DTYPES = (np.uint8, np.uint16, np.float32)
+_DTYPES = (np.uint8, np.uint16, np.float32, np.float64)
 _F32 = np.float32
 _DBL_EPSILON = float(np.finfo(np.float64).eps)
 #: destination elements per band of the vertical pass
@@ -221,12 +232,20 @@ def _area_cells(n: int, size: int, factor: int) -> tuple[NDArray[np.int64], NDAr
     return np.minimum(idx, size - 1), idx < size
 
 
+def _work(dtype: np.dtype, *, integer: bool) -> type:
+    """Row-buffer type: integer for the fixed-point kernels (uint16's 16.16 needs int64),
+    float64 for float64, float32 otherwise."""
+    if integer:
+        return np.int64 if dtype == np.uint16 else np.int32
+    return np.float64 if dtype == np.float64 else _F32
+
+
 def _horizontal(rows: NDArray, idx: NDArray, w: NDArray, integer: bool) -> NDArray:
     """Sum over taps of ``rows[:, idx[:, k]] * w[:, k]``, tap by tap."""
     acc: NDArray | None = None
     for k in range(idx.shape[1]):
         wk = w[:, k].reshape(1, -1, *([1] * (rows.ndim - 2)))
-        term = rows[:, idx[:, k]].astype(np.int32 if integer else _F32) * wk
+        term = rows[:, idx[:, k]].astype(_work(rows.dtype, integer=integer)) * wk
         acc = term if acc is None else acc + term
     assert acc is not None
     return acc
@@ -263,8 +282,8 @@ def _column(w: NDArray, ndim: int) -> NDArray:
 
 
 def _finish_float(acc: NDArray, dtype: np.dtype) -> NDArray:
-    if dtype == np.float32:
-        return acc.astype(_F32)
+    if dtype.kind == "f":
+        return acc.astype(dtype)
     info = np.iinfo(dtype)
     return np.clip(np.rint(acc), info.min, info.max).astype(dtype)
 
@@ -343,13 +362,14 @@ def _cubic_u8(img: NDArray, xtab: tuple, ytab: tuple, kind: int) -> NDArray:
 
 
 def _linear_exact_axis(
-    n: int, size: int, scale: float, *, clamp: bool
-) -> tuple[NDArray[np.int64], NDArray[np.int32]]:
+    n: int, size: int, scale: float, *, clamp: bool, one: int = 256
+) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Two taps and the fixed-point weights ``(one - c1, c1)``, ``c1 = rne(frac one)``."""
     f = (np.arange(n) + 0.5) * scale - 0.5
     s = np.floor(f).astype(np.int64)
-    c1 = np.rint((f - s) * 256).astype(np.int64)
-    s = np.where(c1 == 256, s + 1, s)
-    c1 = np.where(c1 == 256, 0, c1)
+    c1 = np.rint((f - s) * one).astype(np.int64)
+    s = np.where(c1 == one, s + 1, s)
+    c1 = np.where(c1 == one, 0, c1)
     low, high = s < 0, s >= size - 1
     if clamp:
         c1 = np.where(low | high, 0, c1)
@@ -358,20 +378,23 @@ def _linear_exact_axis(
         c1 = np.where(low, 0, np.where(high, 0, c1))
         s = np.where(low, 0, np.where(high, size - 1, s))
     taps = np.clip(np.stack([s, s + 1], axis=1), 0, size - 1)
-    return taps, np.stack([256 - c1, c1], axis=1).astype(np.int32)
+    return taps, np.stack([one - c1, c1], axis=1)
 
 
-def _linear_exact_u8(img: NDArray, dw: int, dh: int, sx: float, sy: float) -> NDArray:
+def _linear_exact(img: NDArray, dw: int, dh: int, sx: float, sy: float) -> NDArray:
     sh, sw = img.shape[:2]
-    xtab = _linear_exact_axis(dw, sw, sx, clamp=True)
-    ytab = _linear_exact_axis(dh, sh, sy, clamp=True)
+    bits = 8 * img.dtype.itemsize  # uint8: 8.8 then 16.16; uint16: 16.16 then 32.32
+    xtab = _linear_exact_axis(dw, sw, sx, clamp=True, one=1 << bits)
+    ytab = _linear_exact_axis(dh, sh, sy, clamp=True, one=1 << bits)
+    top = np.iinfo(img.dtype).max
 
     def vertical(taps: list[NDArray], w: NDArray, _r0: int) -> NDArray:
-        d0, d1 = (np.minimum(t, 65535).astype(np.int64) for t in taps)
+        # the uint8 row buffer is a saturated uint16
+        d0, d1 = (np.minimum(t, 65535) if bits == 8 else t for t in taps)
         v = d0 * _column(w[:, 0], d0.ndim) + d1 * _column(w[:, 1], d1.ndim)
-        return np.clip((v + (1 << 15)) >> 16, 0, 255).astype(np.uint8)
+        return np.clip((v + (1 << (2 * bits - 1))) >> (2 * bits), 0, top).astype(img.dtype)
 
-    return _separable(img, xtab, ytab, vertical, np.dtype(np.uint8), integer=True)
+    return _separable(img, xtab, ytab, vertical, img.dtype, integer=True)
 
 
 def _area_fast(img: NDArray, dw: int, dh: int, kx: int, ky: int) -> NDArray:
@@ -383,9 +406,9 @@ def _area_fast(img: NDArray, dw: int, dh: int, kx: int, ky: int) -> NDArray:
     count = np.sum(yin, axis=1)[:, None] * np.sum(xin, axis=1)[None, :]
     if img.ndim == 3:
         count = count[..., None]
-    integer = img.dtype != np.float32
-    half_up = kx == 2 and ky == 2 and channels != 2
-    work = np.int64 if integer else _F32
+    integer = img.dtype.kind != "f"
+    half_up = kx == 2 and ky == 2 and channels in (1, 3, 4)
+    work = np.int64 if integer else _work(img.dtype, integer=False)
     inv_area = _F32(1.0 / (kx * ky))
     out = np.empty((dh, dw, *img.shape[2:]), img.dtype)
     step = max(1, _BAND // (dw * channels))
@@ -400,11 +423,13 @@ def _area_fast(img: NDArray, dw: int, dh: int, kx: int, ky: int) -> NDArray:
                 terms.append(band[:, xidx[:, j]].astype(work) * ok)
         if integer:
             acc = sum(terms[1:], terms[0])
-        elif half_up and channels != 3:  # float 2x2 SIMD: (p00 + p01) + (p10 + p11)
+        elif img.dtype == np.float32 and kx == ky == 2 and channels in (1, 4):
+            # float32 2x2 SIMD: (p00 + p01) + (p10 + p11)
             acc = (terms[0] + terms[1]) + (terms[2] + terms[3])
-            if channels == 1 and dw % 4:  # the last dw % 4 columns: the scalar loop
+            vec = sw // 2 - sw // 2 % 4  # one channel: groups of 4 whole cells, then scalar
+            if channels == 1 and vec < dw:
                 tail = ((terms[0] + terms[1]) + terms[2]) + terms[3]
-                acc[:, dw - dw % 4 :] = tail[:, dw - dw % 4 :]
+                acc[:, vec:] = tail[:, vec:]
         else:  # OpenCV's loop unrolled by 4: acc += ((t0 + t1) + t2) + t3, then one by one
             acc = np.zeros_like(terms[0])
             k = 0
@@ -421,12 +446,12 @@ def _area_fast(img: NDArray, dw: int, dh: int, kx: int, ky: int) -> NDArray:
             info = np.iinfo(img.dtype)
             out[rows] = np.clip(v, info.min, info.max)
         else:
-            v = (acc * inv_area).astype(_F32)
-            if not np.all(full):  # edge cells: a plain running sum over the pixels there
-                run = terms[0]
+            v = (acc * inv_area).astype(img.dtype)
+            if not np.all(full):  # edge cells: a plain running sum over the pixels there,
+                run = terms[0]  # divided in float32 (float64: the sum rounded to float32)
                 for t in terms[1:]:
                     run = run + t
-                v = np.where(full, v, (run / n.astype(_F32)).astype(_F32))
+                v = np.where(full, v, run.astype(_F32) / n.astype(_F32))
             out[rows] = v
     return out
 
@@ -457,7 +482,7 @@ def resize(
 
     Parameters
     ----------
-    src : (H, W) or (H, W, C) ndarray of uint8, uint16 or float32
+    src : (H, W) or (H, W, C) ndarray of uint8, uint16, float32 or float64
         Input image.
     dsize : (width, height) or None
         Output size; None or (0, 0) to derive it from `fx` and `fy`.
@@ -473,7 +498,7 @@ def resize(
         Whether the emulated OpenCV has IPP on (its default). Not an OpenCV argument;
         both settings compute OpenCV's own kernels (see the module notes), so the
         results equal ``cv2.ipp.setUseIPP(False)`` and differ from IPP's on the cases
-        IPP takes (8U CUBIC, 16U/32F LINEAR and CUBIC).
+        IPP takes (8U CUBIC, 16U/32F LINEAR and CUBIC, 64F LINEAR).
 
     Returns
     -------
@@ -483,10 +508,11 @@ def resize(
     ------
     ValueError
         If the output would be empty, `fx`/`fy` are not positive with an empty
-        `dsize`, or `interpolation` is unknown.
+        `dsize`, `interpolation` is unknown, or INTER_AREA downscales a source of more
+        than 4 channels by a non-integer factor (OpenCV has no kernel for it).
     TypeError
-        If `src` is not uint8, uint16 or float32 (INTER_LINEAR_EXACT: uint8 or uint16
-        only in OpenCV; float32 falls back to INTER_LINEAR as there).
+        If `src` is not uint8, uint16, float32 or float64 (INTER_LINEAR_EXACT on
+        float32 or float64 falls back to INTER_LINEAR, as in OpenCV).
 
     Notes
     -----
@@ -529,18 +555,21 @@ def _resize(img: NDArray, code: int, dw: int, dh: int, isx: float, isy: float) -
         xi = np.minimum(np.floor(np.cumsum(np.r_[ex / 2, np.full(dw - 1, ex)])), sw - 1)
         yi = np.minimum(np.floor(np.cumsum(np.r_[ey / 2, np.full(dh - 1, ey)])), sh - 1)
         return np.ascontiguousarray(img[yi.astype(np.int64)[:, None], xi.astype(np.int64)])
-    if code == INTER_LINEAR_EXACT and img.dtype == np.float32:
+    if code == INTER_LINEAR_EXACT and img.dtype.kind == "f":
         code = _LINEAR
     exact_half = area_fast and kx == 2 and ky == 2
     if exact_half and (code == _LINEAR or (code == INTER_LINEAR_EXACT and channels != 2)):
         code = _AREA
     if code == INTER_LINEAR_EXACT:
-        if img.dtype != np.uint8:
-            raise TypeError("INTER_LINEAR_EXACT is emulated for uint8 only")
-        return _linear_exact_u8(img, dw, dh, sx, sy)
+        return _linear_exact(img, dw, dh, sx, sy)
     if code == _AREA and sx >= 1 and sy >= 1:
         if area_fast:
             return _area_fast(img, dw, dh, kx, ky)
+        if channels > 4:
+            raise ValueError(
+                f"INTER_AREA downscaling by a non-integer factor takes at most 4 channels, as in "
+                f"OpenCV; got {channels}: split the channels or use an integer factor"
+            )
         xtab, ytab = _area_axis(dw, sw, sx), _area_axis(dh, sh, sy)
         return _separable(img, xtab, ytab, _float_vertical(img.dtype), img.dtype, integer=False)
     if code in (_LINEAR, _AREA):
@@ -558,7 +587,7 @@ def _resize(img: NDArray, code: int, dw: int, dh: int, isx: float, isy: float) -
     ytab = _kernel_axis(dh, sh, sy, code)
     if img.dtype == np.uint8:
         return _cubic_u8(img, xtab, ytab, code)
-    # reversed lanes: float32 4; uint16 CUBIC 8, uint16 LANCZOS4 none (first tap up)
-    lanes = 4 if img.dtype == np.float32 else (8 if code == _CUBIC else 0)
+    # reversed lanes: float32 4; uint16 CUBIC 8; uint16 LANCZOS4 and float64 none (first tap up)
+    lanes = {np.float32: 4, np.uint16: 8 if code == _CUBIC else 0}.get(img.dtype.type, 0)
     vertical = _float_vertical(img.dtype, reversed_lanes=lanes)
     return _separable(img, xtab, ytab, vertical, img.dtype, integer=False)

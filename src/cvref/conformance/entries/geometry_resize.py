@@ -3,7 +3,7 @@
 Random size pairs in both forms: ``dsize`` (any output size, integer factors too) and
 ``fx``/``fy`` (random factors and the simple ones 1/4 .. 4, whose sampling step is
 ``1 / fx``, not src / dst). With IPP off every interpolation is OpenCV's own kernel;
-with IPP on (the default) 8U CUBIC and 32F LINEAR/CUBIC go to Intel IPP.
+with IPP on (the default) 8U CUBIC, 32F LINEAR/CUBIC and 64F LINEAR go to Intel IPP.
 """
 
 from __future__ import annotations
@@ -72,9 +72,11 @@ register(
         bench=Bench(lambda i: Case((i, (1280, 720))), dtypes=_U8_F32, channels=(1, 3)),
     ),
     _resize_entry(
-        _cases((0, 3, 4, 6), ("float32", "uint16")),  # LANCZOS4 stays native with IPP on
+        _cases((0, 3, 4, 6), ("float32", "uint16", "float64")),  # LANCZOS4 stays native
         "cv2-float",
     ),
+    _resize_entry(_cases((2,), ("float64",)), "cv2-f64-cubic"),  # native with IPP on
+    _resize_entry(_cases((5,), ("uint16",)), "cv2-u16-linear-exact"),  # 16.16 then 32.32
     _no_ipp_entry(
         _cases(_ALL, ("uint8",)),
         "cv2-ipp-off",
@@ -84,7 +86,8 @@ register(
         ),
     ),
     _no_ipp_entry(_cases((0, 1, 2, 3, 5, 6), ("float32",)), "cv2-ipp-off-f32"),
-    _no_ipp_entry(_cases((0, 1, 3, 6), ("uint16",)), "cv2-ipp-off-u16"),
+    _no_ipp_entry(_cases((0, 1, 3, 5, 6), ("uint16",)), "cv2-ipp-off-u16"),
+    _no_ipp_entry(_cases(_ALL, ("float64",)), "cv2-ipp-off-f64"),
     _resize_entry(
         _cases((2,), ("uint8",)),
         "cv2-ipp-u8-cubic",
@@ -102,6 +105,18 @@ register(
         "(its own weights and sums); cvref computes OpenCV's own kernels, exact with IPP off. "
         "Measured on 0..255 data: 38% (linear) / 19% (cubic) of values exact, max 7.6e-4, "
         "i.e. about 3e-6 of the range",
+    ),
+    _resize_entry(
+        _cases((1, 5), ("float64",)),
+        "cv2-ipp-f64",
+        tier=Close(rtol=0, atol=4e-6),
+        reason="with IPP on (OpenCV's default) 64F INTER_LINEAR (also INTER_LINEAR_EXACT, which "
+        "falls back to it) runs in Intel IPP, whose arithmetic is not public; cvref computes "
+        "OpenCV's own kernel, exact with IPP off. IPP's results equal bilinear weights from "
+        "double source coordinates to 6e-14, OpenCV's kernel rounds the coordinates to float32, "
+        "so |d| <= |f| 2**-24 times the step between neighbours: it grows with the image "
+        "(1.6e-5 on [0, 1] noise at 480 columns). Measured on sides <= 40, 600 random size "
+        "pairs: about 75% of values differ, max 2.8e-6 on [0, 1] data",
     ),
     _no_ipp_entry(
         _cases((4,), ("float32",)),
