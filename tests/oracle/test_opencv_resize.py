@@ -167,3 +167,21 @@ def test_area_2x2_rounding_and_sum_order(dtype, shape):
     img = _img(shape, dtype)
     ref = cv2.resize(img, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA)
     assert np.array_equal(ours.resize(img, None, fx=0.5, fy=0.5, interpolation=3), ref)
+
+
+@pytest.mark.parametrize("dtype", ["float32", "float64"])
+def test_area_shrink_keeps_infinities_where_cv2_does(dtype):
+    # the zero-weight padding taps of a non-integer AREA shrink multiplied inf by 0 (NaN)
+    rng = np.random.default_rng(3)
+    cv2.ipp.setUseIPP(False)
+    try:
+        for _ in range(60):
+            h, w = (int(v) for v in rng.integers(3, 30, 2))
+            x = rng.random((h, w)).astype(dtype)
+            x.reshape(-1)[rng.integers(0, x.size, 2)] = [np.inf, -np.inf]
+            size = (int(rng.integers(1, w + 1)), int(rng.integers(1, h + 1)))
+            want = cv2.resize(x, size, interpolation=cv2.INTER_AREA)
+            got = ours.resize(x, size, interpolation=cv2.INTER_AREA)
+            np.testing.assert_array_equal(got, want)
+    finally:
+        cv2.ipp.setUseIPP(True)

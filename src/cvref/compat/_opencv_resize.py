@@ -240,13 +240,21 @@ def _work(dtype: np.dtype, *, integer: bool) -> type:
     return np.float64 if dtype == np.float64 else _F32
 
 
-def _horizontal(rows: NDArray, idx: NDArray, w: NDArray, integer: bool) -> NDArray:
-    """Sum over taps of ``rows[:, idx[:, k]] * w[:, k]``, tap by tap."""
+def _horizontal(
+    rows: NDArray, idx: NDArray, w: NDArray, integer: bool, padded: bool = False
+) -> NDArray:
+    """Sum over taps of ``rows[:, idx[:, k]] * w[:, k]``, tap by tap; with `padded`,
+    zero-weight taps (padding of a shorter tap list) add nothing, not even inf * 0."""
     acc: NDArray | None = None
     for k in range(idx.shape[1]):
         wk = w[:, k].reshape(1, -1, *([1] * (rows.ndim - 2)))
         term = rows[:, idx[:, k]].astype(_work(rows.dtype, integer=integer)) * wk
-        acc = term if acc is None else acc + term
+        if acc is None:
+            acc = term
+        elif padded:
+            np.add(acc, term, out=acc, where=wk != 0)
+        else:
+            acc = acc + term
     assert acc is not None
     return acc
 
@@ -259,8 +267,10 @@ def _separable(
     out_dtype: np.dtype,
     *,
     integer: bool,
+    padded: bool = False,
 ) -> NDArray:
-    """Horizontal pass on the source rows a band needs, then `vertical` per band."""
+    """Horizontal pass on the source rows a band needs, then `vertical` per band
+    (`padded`: zero-weight taps are padding, see `_horizontal`)."""
     xidx, xw = xtab
     yidx, yw = ytab
     dh, dw = yidx.shape[0], xidx.shape[0]
@@ -271,7 +281,7 @@ def _separable(
         yi = yidx[r0 : r0 + step]
         lo, hi = int(yi.min()), int(yi.max()) + 1
         src = img[lo:hi]
-        h = _horizontal(src, xidx, xw, integer)
+        h = _horizontal(src, xidx, xw, integer, padded)
         taps = [h[yi[:, k] - lo] for k in range(yi.shape[1])]
         out[r0 : r0 + step] = vertical(taps, yw[r0 : r0 + step], r0)
     return out
@@ -288,7 +298,7 @@ def _finish_float(acc: NDArray, dtype: np.dtype) -> NDArray:
     return np.clip(np.rint(acc), info.min, info.max).astype(dtype)
 
 
-def _float_vertical(dtype: np.dtype, *, reversed_lanes: int = 0) -> Any:
+def _float_vertical(dtype: np.dtype, *, reversed_lanes: int = 0, padded: bool = False) -> Any:
     """Vertical pass in float32, tap by tap; with `reversed_lanes` = n > 0 the first
     ``L - L % n`` values of each row (L = W C) sum from the last tap down, as OpenCV's
     n-lane loop does, the rest from the first tap up (float32 CUBIC and LANCZOS4:
@@ -297,7 +307,11 @@ def _float_vertical(dtype: np.dtype, *, reversed_lanes: int = 0) -> Any:
     def vertical(taps: list[NDArray], w: NDArray, _r0: int) -> NDArray:
         acc = taps[0] * _column(w[:, 0], taps[0].ndim)
         for k in range(1, len(taps)):
-            acc = acc + taps[k] * _column(w[:, k], taps[k].ndim)
+            wk = _column(w[:, k], taps[k].ndim)
+            if padded:  # zero-weight taps are padding: they add nothing, not even inf * 0
+                np.add(acc, taps[k] * wk, out=acc, where=wk != 0)
+            else:
+                acc = acc + taps[k] * wk
         if reversed_lanes:
             shape = acc.shape
             flat = acc.reshape(len(w), -1)
@@ -533,7 +547,8 @@ def resize(
     code = _check_interpolation(interpolation)
     sh, sw = img.shape[:2]
     dw, dh, isx, isy = _sizes(img.shape, dsize, fx, fy)
-    out = img.copy() if (dw, dh) == (sw, sh) else _resize(img, code, dw, dh, isx, isy)
+    with np.errstate(invalid="ignore", over="ignore"):  # inf and NaN pixels pass through
+        out = img.copy() if (dw, dh) == (sw, sh) else _resize(img, code, dw, dh, isx, isy)
     if isinstance(dst, np.ndarray) and dst.shape == out.shape and dst.dtype == out.dtype:
         dst[...] = out
         return dst
@@ -571,7 +586,8 @@ def _resize(img: NDArray, code: int, dw: int, dh: int, isx: float, isy: float) -
                 f"OpenCV; got {channels}: split the channels or use an integer factor"
             )
         xtab, ytab = _area_axis(dw, sw, sx), _area_axis(dh, sh, sy)
-        return _separable(img, xtab, ytab, _float_vertical(img.dtype), img.dtype, integer=False)
+        vertical = _float_vertical(img.dtype, padded=True)
+        return _separable(img, xtab, ytab, vertical, img.dtype, integer=False, padded=True)
     if code in (_LINEAR, _AREA):
         area = code == _AREA
         xidx, xa = _linear_axis(dw, sw, sx, isx, area=area, clamp=True)
