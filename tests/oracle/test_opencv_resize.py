@@ -185,3 +185,53 @@ def test_area_shrink_keeps_infinities_where_cv2_does(dtype):
             np.testing.assert_array_equal(got, want)
     finally:
         cv2.ipp.setUseIPP(True)
+
+
+def _nonfinite_cases(dtype, n, seed):
+    """`n` random float images with one or many NaN / +-inf pixels, sides 1 to 12 (one
+    side 1 in a third of them), and random sizes in both forms."""
+    rng = np.random.default_rng(seed)
+    for i in range(n):
+        h, w = (int(v) for v in rng.integers(1, 13, 2))
+        if i % 3 == 0:
+            h, w = (1, w) if i % 2 else (h, 1)
+        cn = int(rng.integers(1, 5))
+        img = rng.uniform(-1, 2, (h, w) if cn == 1 else (h, w, cn)).astype(dtype)
+        flat = img.reshape(-1)
+        k = 1 if i % 2 else max(1, flat.size // 4)
+        flat[rng.integers(0, flat.size, k)] = rng.choice([np.inf, -np.inf, np.nan], k)
+        if rng.random() < 0.5:
+            yield img, (int(rng.integers(1, 25)), int(rng.integers(1, 25))), 0, 0
+        else:
+            simple = [0.25, 1 / 3, 0.5, 2, 3]
+            fx, fy = (float(rng.choice([*simple, rng.uniform(0.2, 3)])) for _ in "xy")
+            yield img, None, max(fx, 0.51 / w), max(fy, 0.51 / h)
+
+
+def _ipp_computes(dtype: type, interpolation: int) -> bool:
+    """Intel IPP's own kernel (a tolerance entry in the registry, not bit-exact)."""
+    return interpolation in (1, 5) or (interpolation == 2 and dtype == np.float32)
+
+
+@pytest.mark.parametrize(
+    ("dtype", "interpolation", "ipp"),
+    [
+        (d, i, ipp)
+        for d in (np.float32, np.float64)
+        for i in range(7)
+        for ipp in (False, True)
+        if not (ipp and _ipp_computes(d, i))
+    ],
+)
+def test_nonfinite_pixels_spread_as_in_cv2(dtype, interpolation, ipp):
+    """NaN and infinities: zero weights multiply too (inf * 0 is NaN), except the one-tap
+    LINEAR columns clamped at the right edge, AREA's padding taps and the pixels outside
+    integer-factor AREA edge cells. With IPP on only where cvref matches IPP exactly."""
+    cv2.ipp.setUseIPP(ipp)
+    try:
+        for img, dsize, fx, fy in _nonfinite_cases(dtype, 150, interpolation):
+            kw = {"fx": fx, "fy": fy, "interpolation": interpolation}
+            want = cv2.resize(img, dsize, **kw)
+            np.testing.assert_array_equal(ours.resize(img, dsize, **kw), want)
+    finally:
+        cv2.ipp.setUseIPP(True)

@@ -43,6 +43,12 @@ index, weight) per destination column and per destination row.
   row buffer, the sums and the output are double, every vertical sum from the first
   tap up. The exceptions are float32 too: integer-factor AREA multiplies by
   ``f32(1 / area)`` and its edge cells round the sum to float32 before dividing.
+- NaN and infinities: every tap is multiplied by its weight, zero weights too (an
+  infinity there gives NaN: vertical LINEAR taps, the left edge's and exact-integer
+  positions' second horizontal LINEAR tap, CUBIC and LANCZOS4 taps), as in OpenCV,
+  except where OpenCV reads fewer taps: LINEAR (and AREA upscaling) columns clamped at
+  the right edge read one, the padding taps of a non-integer AREA shrink and the pixels
+  outside the source of integer-factor AREA edge cells add nothing.
 
 With IPP on (OpenCV's default, ``ipp=True``) OpenCV hands 8U CUBIC, 16U/32F LINEAR
 and CUBIC and 64F LINEAR (and LINEAR_EXACT, which falls back to it) to Intel IPP,
@@ -50,7 +56,8 @@ whose arithmetic is not public; this module computes OpenCV's own kernels there,
 which is what ``cv2.ipp.setUseIPP(False)`` gives, and the conformance entries
 ``resize/cv2-ipp-*`` measure the difference (64F LINEAR: max 1.8e-6 on [0, 1] data).
 LANCZOS4 gives the native results with IPP on too (measured for 8U, 16U, 32F and
-64F), and so do 64F CUBIC and 16U LINEAR_EXACT.
+64F), and so do 64F CUBIC and 16U LINEAR_EXACT. IPP's bilinear ``x0 + a (x1 - x0)``
+also spreads NaN differently: an infinity beside a finite value gives NaN there.
 """
 
 from __future__ import annotations
@@ -241,18 +248,18 @@ def _work(dtype: np.dtype, *, integer: bool) -> type:
 
 
 def _horizontal(
-    rows: NDArray, idx: NDArray, w: NDArray, integer: bool, padded: bool = False
+    rows: NDArray, idx: NDArray, w: NDArray, integer: bool, live: NDArray | None = None
 ) -> NDArray:
-    """Sum over taps of ``rows[:, idx[:, k]] * w[:, k]``, tap by tap; with `padded`,
-    zero-weight taps (padding of a shorter tap list) add nothing, not even inf * 0."""
+    """Sum over taps of ``rows[:, idx[:, k]] * w[:, k]``, tap by tap; taps where the
+    boolean `live` (same shape as `idx`) is False add nothing, not even inf * 0."""
     acc: NDArray | None = None
     for k in range(idx.shape[1]):
         wk = w[:, k].reshape(1, -1, *([1] * (rows.ndim - 2)))
         term = rows[:, idx[:, k]].astype(_work(rows.dtype, integer=integer)) * wk
         if acc is None:
             acc = term
-        elif padded:
-            np.add(acc, term, out=acc, where=wk != 0)
+        elif live is not None:
+            np.add(acc, term, out=acc, where=live[:, k].reshape(wk.shape))
         else:
             acc = acc + term
     assert acc is not None
@@ -267,10 +274,10 @@ def _separable(
     out_dtype: np.dtype,
     *,
     integer: bool,
-    padded: bool = False,
+    live: NDArray | None = None,
 ) -> NDArray:
     """Horizontal pass on the source rows a band needs, then `vertical` per band
-    (`padded`: zero-weight taps are padding, see `_horizontal`)."""
+    (`live`: the horizontal taps that count, see `_horizontal`)."""
     xidx, xw = xtab
     yidx, yw = ytab
     dh, dw = yidx.shape[0], xidx.shape[0]
@@ -281,7 +288,7 @@ def _separable(
         yi = yidx[r0 : r0 + step]
         lo, hi = int(yi.min()), int(yi.max()) + 1
         src = img[lo:hi]
-        h = _horizontal(src, xidx, xw, integer, padded)
+        h = _horizontal(src, xidx, xw, integer, live)
         taps = [h[yi[:, k] - lo] for k in range(yi.shape[1])]
         out[r0 : r0 + step] = vertical(taps, yw[r0 : r0 + step], r0)
     return out
@@ -428,13 +435,14 @@ def _area_fast(img: NDArray, dw: int, dh: int, kx: int, ky: int) -> NDArray:
     step = max(1, _BAND // (dw * channels))
     for r0 in range(0, dh, step):
         rows = slice(r0, r0 + step)
-        terms = []
+        terms, inside = [], []
         for i in range(ky):
             band = img[yidx[rows, i]]
             yok = _column(yin[rows, i], band.ndim)
             for j in range(kx):
-                ok = (yok & _column(xin[:, j], band.ndim - 1)[None]).astype(work)
-                terms.append(band[:, xidx[:, j]].astype(work) * ok)
+                ok = yok & _column(xin[:, j], band.ndim - 1)[None]
+                terms.append(band[:, xidx[:, j]].astype(work) * ok.astype(work))
+                inside.append(ok)
         if integer:
             acc = sum(terms[1:], terms[0])
         elif img.dtype == np.float32 and kx == ky == 2 and channels in (1, 4):
@@ -461,10 +469,11 @@ def _area_fast(img: NDArray, dw: int, dh: int, kx: int, ky: int) -> NDArray:
             out[rows] = np.clip(v, info.min, info.max)
         else:
             v = (acc * inv_area).astype(img.dtype)
-            if not np.all(full):  # edge cells: a plain running sum over the pixels there,
-                run = terms[0]  # divided in float32 (float64: the sum rounded to float32)
-                for t in terms[1:]:
-                    run = run + t
+            if not np.all(full):  # edge cells: a plain running sum over the pixels there
+                # (those outside add nothing, not even inf * 0), divided in float32
+                run = terms[0]  # (float64: the sum rounded to float32)
+                for t, ok in zip(terms[1:], inside[1:], strict=True):
+                    run = np.where(ok, run + t, run)
                 v = np.where(full, v, run.astype(_F32) / n.astype(_F32))
             out[rows] = v
     return out
@@ -587,7 +596,7 @@ def _resize(img: NDArray, code: int, dw: int, dh: int, isx: float, isy: float) -
             )
         xtab, ytab = _area_axis(dw, sw, sx), _area_axis(dh, sh, sy)
         vertical = _float_vertical(img.dtype, padded=True)
-        return _separable(img, xtab, ytab, vertical, img.dtype, integer=False, padded=True)
+        return _separable(img, xtab, ytab, vertical, img.dtype, integer=False, live=xtab[1] != 0)
     if code in (_LINEAR, _AREA):
         area = code == _AREA
         xidx, xa = _linear_axis(dw, sw, sx, isx, area=area, clamp=True)
@@ -596,8 +605,11 @@ def _resize(img: NDArray, code: int, dw: int, dh: int, isx: float, isy: float) -
         yw = np.stack([(_F32(1) - ya).astype(_F32), ya], axis=1)
         if img.dtype == np.uint8:
             return _linear_u8(img, (xidx, _u8_weights(xw)), (yidx, _u8_weights(yw)))
+        # columns clamped at the right edge read one tap: the other adds nothing, not even inf * 0
+        live = np.stack([np.ones(dw, bool), xidx[:, 0] < sw - 1], axis=1)
+        vertical = _float_vertical(img.dtype)
         return _separable(
-            img, (xidx, xw), (yidx, yw), _float_vertical(img.dtype), img.dtype, integer=False
+            img, (xidx, xw), (yidx, yw), vertical, img.dtype, integer=False, live=live
         )
     xtab = _kernel_axis(dw, sw, sx, code)
     ytab = _kernel_axis(dh, sh, sy, code)

@@ -4,6 +4,13 @@ Random size pairs in both forms: ``dsize`` (any output size, integer factors too
 ``fx``/``fy`` (random factors and the simple ones 1/4 .. 4, whose sampling step is
 ``1 / fx``, not src / dst). With IPP off every interpolation is OpenCV's own kernel;
 with IPP on (the default) 8U CUBIC, 32F LINEAR/CUBIC and 64F LINEAR go to Intel IPP.
+
+Float images hold values outside [0, 1], NaN and infinities in every entry but the two
+that IPP computes with a tolerance (``cv2-ipp-f32``, ``cv2-ipp-f64``, data in [0, 1]):
+their tolerance is measured on [0, 1] and grows with the data, and IPP's bilinear is
+``x0 + a (x1 - x0)``, so an infinity next to a finite value gives NaN where OpenCV's own
+kernel (``w0 x0 + w1 x1``), and cvref, give the infinity; its float32 CUBIC spreads NaN
+otherwise too. cvref does not model IPP's arithmetic.
 """
 
 from __future__ import annotations
@@ -23,9 +30,11 @@ _SIMPLE = (0.25, 1 / 3, 0.5, 2.0, 3.0, 4.0)
 
 
 @st.composite
-def _resize_cases(draw: st.DrawFn, interpolations: Sequence[int], dtypes: Sequence[str]) -> Case:
+def _resize_cases(
+    draw: st.DrawFn, interpolations: Sequence[int], dtypes: Sequence[str], extreme: bool
+) -> Case:
     code = draw(st.sampled_from(list(interpolations)))
-    img = draw(images(dtypes=dtypes, channels=(1, 2, 3, 4)))
+    img = draw(images(dtypes=dtypes, channels=(1, 2, 3, 4), overrange=extreme, nonfinite=extreme))
     h, w = img.shape[:2]
     form = draw(st.sampled_from(["dsize", "factor", "simple", "divide"]))
     if form == "dsize":
@@ -41,8 +50,9 @@ def _resize_cases(draw: st.DrawFn, interpolations: Sequence[int], dtypes: Sequen
     return Case((img, None), {"fx": fx, "fy": fy, "interpolation": code}, label="fx/fy")
 
 
-def _cases(interpolations: Sequence[int], dtypes: Sequence[str]) -> Any:
-    return lambda: _resize_cases(interpolations, dtypes)
+def _cases(interpolations: Sequence[int], dtypes: Sequence[str], *, extreme: bool = True) -> Any:
+    """Random cases; with `extreme`, float images hold values outside [0, 1], NaN and infinities."""
+    return lambda: _resize_cases(interpolations, dtypes, extreme)
 
 
 def _no_ipp(src: np.ndarray, dsize: Any, **kwargs: Any) -> np.ndarray:
@@ -97,7 +107,7 @@ register(
         "100 random size pairs: 2.5% of values differ, by one",
     ),
     _resize_entry(
-        _cases((1, 2, 5), ("float32",)),
+        _cases((1, 2, 5), ("float32",), extreme=False),  # IPP: see the module notes
         "cv2-ipp-f32",
         tier=Close(rtol=0, atol=4e-6),
         reason="with IPP on (OpenCV's default) 32F INTER_LINEAR (also INTER_LINEAR_EXACT, which "
@@ -107,7 +117,7 @@ register(
         "i.e. about 3e-6 of the range",
     ),
     _resize_entry(
-        _cases((1, 5), ("float64",)),
+        _cases((1, 5), ("float64",), extreme=False),
         "cv2-ipp-f64",
         tier=Close(rtol=0, atol=4e-6),
         reason="with IPP on (OpenCV's default) 64F INTER_LINEAR (also INTER_LINEAR_EXACT, which "
