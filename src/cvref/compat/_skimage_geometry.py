@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from cvref._core.docs import fill_docs
 from cvref._core.errors import ShapeError
 from cvref._core.validate import check_array, check_choice, check_real
 
@@ -790,7 +791,7 @@ def resize(
     return out
 
 
-resize.__doc__ = resize.__doc__ % {"params": _RESIZE_PARAMS, "notes": _RESIZE_NOTES}
+fill_docs({"params": _RESIZE_PARAMS, "notes": _RESIZE_NOTES}, resize)
 
 
 def rescale(
@@ -847,4 +848,4 @@ def rescale(
     )
 
 
-rescale.__doc__ = rescale.__doc__ % {"params": _RESIZE_PARAMS, "notes": _RESIZE_NOTES}
+fill_docs({"params": _RESIZE_PARAMS, "notes": _RESIZE_NOTES}, rescale)
