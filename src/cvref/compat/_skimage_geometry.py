@@ -748,9 +748,8 @@ def resize(
     >>> import numpy as np
     >>> img = np.zeros((4, 4))
     >>> img[1:3, 1:3] = 1.0
-    >>> resize(img, (2, 2))  # sigma 0.5 per axis, 'reflect' is scipy's 'mirror'
-    array([[0.30620432, 0.30620432],
-           [0.30620432, 0.30620432]])
+    >>> resize(img, (2, 2)).round(8).tolist()  # sigma 0.5 per axis; 'reflect' is 'mirror'
+    [[0.30620432, 0.30620432], [0.30620432, 0.30620432]]
     >>> resize(img, (2, 2), anti_aliasing=False)
     array([[0.25, 0.25],
            [0.25, 0.25]])
