@@ -750,9 +750,8 @@ def resize(
     >>> img[1:3, 1:3] = 1.0
     >>> resize(img, (2, 2)).round(8).tolist()  # sigma 0.5 per axis; 'reflect' is 'mirror'
     [[0.30620432, 0.30620432], [0.30620432, 0.30620432]]
-    >>> resize(img, (2, 2), anti_aliasing=False)
-    array([[0.25, 0.25],
-           [0.25, 0.25]])
+    >>> resize(img, (2, 2), anti_aliasing=False).tolist()
+    [[0.25, 0.25], [0.25, 0.25]]
     """
     img = check_array(image, "image", ndim=(2, 3))
     shape = tuple(int(s) for s in output_shape)
