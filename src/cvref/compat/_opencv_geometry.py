@@ -353,24 +353,14 @@ def _bilinear_taps(
 ) -> tuple[NDArray, ...]:
     """The four (n, C) float32 taps at (ix, iy) .. (ix + 1, iy + 1): fetched directly
     where the 2x2 window is inside the image, with the border rule elsewhere."""
-    w, h = taps.w, taps.h
+    w = taps.w
+    steps = ((0, 0), (0, 1), (1, 0), (1, 1))
     if taps.inside(ix, iy, 1):
-        bad = None
         i = iy * w + ix
-    else:
-        bad = np.flatnonzero(~((ix >= 0) & (ix < w - 1) & (iy >= 0) & (iy < h - 1)))
-        i = np.clip(iy, 0, h - 2) * w + np.clip(ix, 0, w - 2)
-    out = []
-    for dy, dx in ((0, 0), (0, 1), (1, 0), (1, 1)):
-        if w < 2 or h < 2:  # no window is inside: every tap takes the border rule
-            bad, p = np.arange(ix.size), np.empty((ix.size, taps.c), _F32)
-        else:
-            p = taps.flat[i + (dy * w + dx)].astype(_F32)
-        if bad is not None and bad.size:
-            sub = None if old is None else old[bad]
-            p[bad] = taps.fetch(ix[bad] + dx, iy[bad] + dy, sub)
-        out.append(p)
-    return tuple(out)
+        return tuple(taps.flat[i + (dy * w + dx)].astype(_F32) for dy, dx in steps)
+    # a band that reaches past the image: every tap through the border rule, band-wide
+    # (cheaper than fixing a list of pixels afterwards, and the same values)
+    return tuple(taps.fetch(ix + dx, iy + dy, old) for dy, dx in steps)
 
 
 def _bilinear_f32(
@@ -823,12 +813,13 @@ def _legacy_sum(
         return total if base is None else total + base
     k = p.shape[1]
     acc = None if base is None else np.broadcast_to(base, (p.shape[0], p.shape[-1])).astype(work)
-    for r in range(k):
-        row = acc if not rows else None
-        for c in range(k):
-            term = (p[:, r, c] * w[:, r, c]).astype(work)
-            row = term if row is None else (row + term).astype(work)
-        acc = row if not rows or acc is None else (acc + row).astype(work)
+    with np.errstate(invalid="ignore", over="ignore"):  # NaN and inf pixels pass through
+        for r in range(k):
+            row = acc if not rows else None
+            for c in range(k):
+                term = (p[:, r, c] * w[:, r, c]).astype(work)
+                row = term if row is None else (row + term).astype(work)
+            acc = row if not rows or acc is None else (acc + row).astype(work)
     return acc
 
 
