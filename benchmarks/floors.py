@@ -99,17 +99,20 @@ def _affine_rows(inv: np.ndarray, r0: int, r1: int, sx: np.ndarray, sy: np.ndarr
     np.add(inv[1, 0] * xs, inv[1, 1] * ys + inv[1, 2], out=sy.reshape(r1 - r0, W))
 
 
+def _padded(img: np.ndarray) -> tuple[np.ndarray, int, np.ndarray, int, int]:
+    """The zero-padded source (flat, row length), the output and the band rows / pixels."""
+    pad = np.zeros((H + 2, W + 2), np.uint8)
+    pad[1:-1, 1:-1] = img
+    step = max(1, BAND // W)
+    return pad.ravel(), W + 2, np.empty((H, W), np.uint8), step, step * W
+
+
 @small_ufunc_buffer()
 def floor_warp_bilinear_u8(img: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     """uint8 gray bilinear warpAffine: float64 coordinates, float32 weights and blend,
     a zero-padded source and clamped coordinates instead of any border logic."""
     inv = cv2.invertAffineTransform(matrix)
-    pad = np.zeros((H + 2, W + 2), np.uint8)
-    pad[1:-1, 1:-1] = img
-    flat, pw = pad.ravel(), W + 2
-    out = np.empty((H, W), np.uint8)
-    step = max(1, BAND // W)
-    n = step * W
+    flat, pw, out, step, n = _padded(img)
     sx, sy, t = np.empty(n), np.empty(n), np.empty(n)
     fx, fy = np.empty(n, np.float32), np.empty(n, np.float32)
     idx, raw = np.empty(n, np.intp), np.empty(n, np.uint8)
@@ -151,12 +154,7 @@ def floor_warp_nearest_u8(img: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     """uint8 gray nearest warpAffine: float64 coordinates rounded, a zero-padded source
     and clamped coordinates instead of any border logic, one gather."""
     inv = cv2.invertAffineTransform(matrix)
-    pad = np.zeros((H + 2, W + 2), np.uint8)
-    pad[1:-1, 1:-1] = img
-    flat, pw = pad.ravel(), W + 2
-    out = np.empty((H, W), np.uint8)
-    step = max(1, BAND // W)
-    n = step * W
+    flat, pw, out, step, n = _padded(img)
     sx, sy, idx = np.empty(n), np.empty(n), np.empty(n, np.intp)
     for r0 in range(0, H, step):
         r1 = min(H, r0 + step)
