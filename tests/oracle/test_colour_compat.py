@@ -6,13 +6,12 @@ from __future__ import annotations
 
 import warnings
 
+import colour
 import numpy as np
 import pytest
 
 from cvref import ShapeError
 from cvref.compat import colour as cc
-
-colour = pytest.importorskip("colour")
 
 TRIPLE_FUNCTIONS = [
     "sRGB_to_XYZ",

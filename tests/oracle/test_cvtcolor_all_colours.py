@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from cvref.compat import opencv as cvc
+from tests.oracle._cv2 import cv2_ipp
 
 
 @pytest.fixture(scope="module")
@@ -69,11 +70,8 @@ HEXCONE = [
 @pytest.mark.parametrize(("code", "ipp", "allowed"), HEXCONE)
 def test_hsv_hls_on_every_input(every_colour, code, ipp, allowed):
     """Inverses take every byte triple, hues past 180 included (they wrap round)."""
-    cv2.ipp.setUseIPP(ipp)
-    try:
+    with cv2_ipp(ipp):
         want = cv2.cvtColor(every_colour, code)
-    finally:
-        cv2.ipp.setUseIPP(True)
     got = cvc.cvtColor(every_colour, code, ipp=ipp)
     assert got.dtype == want.dtype
     assert got.shape == want.shape

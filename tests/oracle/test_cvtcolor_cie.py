@@ -14,6 +14,7 @@ import pytest
 
 from cvref._core.errors import ShapeError
 from cvref.compat import _opencv_lab as lab
+from tests.oracle._cv2 import cv2_ipp
 
 WIDTHS = (1, 2, 3, 4, 5, 7, 8, 15, 16, 17, 31, 33, 64, 333, 1001)
 CHUNK_ROWS = 512  # 2^21 pixels per chunk keeps every process well under 1 GB
@@ -183,11 +184,8 @@ def test_ipp_switch_changes_nothing():
     for code in FORWARD + INVERSE_XYZ + INVERSE_LAB:
         for src in (x8, x32):
             with_ipp = cv2.cvtColor(src, code)
-            try:
-                cv2.ipp.setUseIPP(False)
+            with cv2_ipp(False):
                 without_ipp = cv2.cvtColor(src, code)
-            finally:
-                cv2.ipp.setUseIPP(True)
             assert np.array_equal(with_ipp, without_ipp), code
     assert cv2.ipp.useIPP()
 

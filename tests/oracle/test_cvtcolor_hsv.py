@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from cvref.compat import opencv as cvc
+from tests.oracle._cv2 import cv2_ipp
 
 FORWARD = [40, 41, 66, 67, 52, 53, 68, 69]
 INVERSE = [54, 55, 70, 71, 60, 61, 72, 73]
@@ -14,11 +15,8 @@ WIDTHS = [1, 7, 15, 16, 17, 33, 63, 64, 65, 333]
 
 
 def _oracle(img, code, ipp, **kw):
-    cv2.ipp.setUseIPP(ipp)
-    try:
+    with cv2_ipp(ipp):
         return cv2.cvtColor(img, code, **kw)
-    finally:
-        cv2.ipp.setUseIPP(True)
 
 
 def _source(code, dtype, width, channels, rng):

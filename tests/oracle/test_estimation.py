@@ -3,14 +3,13 @@ recovery, identical RANSAC/LMEDS masks on the issue's 30%-outlier scenes, degene
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 
 from cvref import DegenerateInputError, estimation
 from cvref.compat import opencv as ocv
 from cvref.conformance.entries.estimation import _GRID, _apply, scene
-
-cv2 = pytest.importorskip("cv2")
 
 
 def test_course_affine_example_matches_cv2():

@@ -7,16 +7,14 @@ import numpy as np
 import pytest
 
 from cvref.compat import opencv as cvc
+from tests.oracle._cv2 import cv2_ipp
 
 WIDTHS = range(1, 71)
 
 
 def _no_ipp(fn, *args, **kwargs):
-    cv2.ipp.setUseIPP(False)
-    try:
+    with cv2_ipp(False):
         return fn(*args, **kwargs)
-    finally:
-        cv2.ipp.setUseIPP(True)
 
 
 def _source(dtype, channels, rng, shape=(23, 29)):

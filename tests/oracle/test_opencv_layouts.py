@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from cvref.compat import opencv as cvc
+from tests.oracle._cv2 import cv2_ipp
 
 A = np.arange(48, dtype=np.uint8).reshape(6, 8, 1) * 5
 B = A[::-1].copy()
@@ -34,12 +35,9 @@ CALLS = {
 
 @pytest.mark.parametrize("name", CALLS)
 def test_one_channel_axis_gives_cv2s_shape_and_values(name):
-    cv2.ipp.setUseIPP(False)
-    try:
+    with cv2_ipp(False):
         want = CALLS[name](cv2)
         got = CALLS[name](cvc)
-    finally:
-        cv2.ipp.setUseIPP(True)
     assert got.shape == want.shape
     np.testing.assert_array_equal(got, want)
 
@@ -76,11 +74,8 @@ def test_cvtcolor_takes_three_or_four_source_channels_like_cv2(code, channels):
         for width in (3, 8, 17, 65):
             x = (rng.random((5, width, channels)) * top).astype(dtype)
             for ipp in (True, False):
-                cv2.ipp.setUseIPP(ipp)
-                try:
+                with cv2_ipp(ipp):
                     want = cv2.cvtColor(x, code)
-                finally:
-                    cv2.ipp.setUseIPP(True)
                 got = cvc.cvtColor(x, code, ipp=ipp)
                 assert got.shape == want.shape
                 np.testing.assert_array_equal(got, want)

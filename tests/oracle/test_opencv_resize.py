@@ -3,20 +3,18 @@ copy rule, the fx/fy sampling step, and the `dst` argument, each compared with c
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 
 from cvref.compat import opencv as ours
-
-cv2 = pytest.importorskip("cv2")
+from tests.oracle._cv2 import cv2_ipp
 
 
 @pytest.fixture(autouse=True)
 def _no_ipp():
-    before = cv2.ipp.useIPP()
-    cv2.ipp.setUseIPP(False)
-    yield
-    cv2.ipp.setUseIPP(before)
+    with cv2_ipp(False):  # tests that turn IPP on leave it to this fixture to restore
+        yield
 
 
 def _img(shape=(7, 100), dtype=np.uint8, seed=0):
@@ -173,18 +171,14 @@ def test_area_2x2_rounding_and_sum_order(dtype, shape):
 def test_area_shrink_keeps_infinities_where_cv2_does(dtype):
     # the zero-weight padding taps of a non-integer AREA shrink multiplied inf by 0 (NaN)
     rng = np.random.default_rng(3)
-    cv2.ipp.setUseIPP(False)
-    try:
-        for _ in range(60):
-            h, w = (int(v) for v in rng.integers(3, 30, 2))
-            x = rng.random((h, w)).astype(dtype)
-            x.reshape(-1)[rng.integers(0, x.size, 2)] = [np.inf, -np.inf]
-            size = (int(rng.integers(1, w + 1)), int(rng.integers(1, h + 1)))
-            want = cv2.resize(x, size, interpolation=cv2.INTER_AREA)
-            got = ours.resize(x, size, interpolation=cv2.INTER_AREA)
-            np.testing.assert_array_equal(got, want)
-    finally:
-        cv2.ipp.setUseIPP(True)
+    for _ in range(60):  # IPP off (the module's fixture)
+        h, w = (int(v) for v in rng.integers(3, 30, 2))
+        x = rng.random((h, w)).astype(dtype)
+        x.reshape(-1)[rng.integers(0, x.size, 2)] = [np.inf, -np.inf]
+        size = (int(rng.integers(1, w + 1)), int(rng.integers(1, h + 1)))
+        want = cv2.resize(x, size, interpolation=cv2.INTER_AREA)
+        got = ours.resize(x, size, interpolation=cv2.INTER_AREA)
+        np.testing.assert_array_equal(got, want)
 
 
 def _nonfinite_cases(dtype, n, seed):
@@ -227,11 +221,8 @@ def test_nonfinite_pixels_spread_as_in_cv2(dtype, interpolation, ipp):
     """NaN and infinities: zero weights multiply too (inf * 0 is NaN), except the one-tap
     LINEAR columns clamped at the right edge, AREA's padding taps and the pixels outside
     integer-factor AREA edge cells. With IPP on only where cvref matches IPP exactly."""
-    cv2.ipp.setUseIPP(ipp)
-    try:
-        for img, dsize, fx, fy in _nonfinite_cases(dtype, 150, interpolation):
-            kw = {"fx": fx, "fy": fy, "interpolation": interpolation}
-            want = cv2.resize(img, dsize, **kw)
-            np.testing.assert_array_equal(ours.resize(img, dsize, **kw), want)
-    finally:
-        cv2.ipp.setUseIPP(True)
+    cv2.ipp.setUseIPP(ipp)  # restored by the module's fixture
+    for img, dsize, fx, fy in _nonfinite_cases(dtype, 150, interpolation):
+        kw = {"fx": fx, "fy": fy, "interpolation": interpolation}
+        want = cv2.resize(img, dsize, **kw)
+        np.testing.assert_array_equal(ours.resize(img, dsize, **kw), want)

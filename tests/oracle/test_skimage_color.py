@@ -7,10 +7,9 @@ import warnings
 
 import numpy as np
 import pytest
+from skimage import color
 
 from cvref.compat import skimage as ours
-
-color = pytest.importorskip("skimage.color")
 
 CONVERSIONS = [
     "rgb2gray",

@@ -7,10 +7,9 @@ import warnings
 
 import numpy as np
 import pytest
+from skimage import transform
 
 from cvref.compat import skimage as ours
-
-transform = pytest.importorskip("skimage.transform")
 
 
 def test_transform_algebra_matches():
