@@ -102,3 +102,16 @@ def test_point_maps_take_any_grid_and_channel_count_like_cv2():
     want, got = cv2.transform(x, m), cvc.transform(x, m)
     assert got.shape == want.shape == (3, 5, 8)
     assert np.abs(got.astype(int) - want.astype(int)).max() <= 1  # the uint8 entry's tier
+
+
+@pytest.mark.parametrize("code", [0, 1, 2, 3, 4, 5])
+def test_channel_order_codes_replicate_a_gray_src_like_cv2(code):
+    # OpenCV takes a one-channel src for BGR2RGB and friends and replicates it
+    rng = np.random.default_rng(code)
+    for dtype, top in (("uint8", 256), ("uint16", 65536), ("float32", 1.5)):
+        for shape in ((5, 7), (5, 7, 1)):
+            x = (rng.random(shape) * top).astype(dtype)
+            want = cv2.cvtColor(x, code)
+            got = cvc.cvtColor(x, code)
+            assert got.shape == want.shape
+            np.testing.assert_array_equal(got, want)

@@ -276,7 +276,9 @@ def cvtColor(
     ShapeError
         For a src with a channel count OpenCV refuses: every code from BGR(A)/RGB(A)
         takes 3 or 4 channels (a fourth is alpha: ignored, or copied to a 4-channel
-        result; BGR2BGRA of a 3-channel src adds an opaque alpha).
+        result; BGR2BGRA of a 3-channel src adds an opaque alpha), and the six
+        channel-order codes take a one-channel src too, which OpenCV replicates as
+        GRAY2BGR(A) does.
     NotImplementedError
         For codes not emulated yet.
     """
@@ -288,7 +290,9 @@ def cvtColor(
         raise TypeError(f"cvtColor code {code} takes uint8, uint16 or float32, got float64")
     if code in _SWAPS:
         order, dcn = _SWAPS[code]
-        _channels(img, _COLOUR_SRC, code)
+        _channels(img, (1, *_COLOUR_SRC), code)
+        if img.ndim == 2 or img.shape[2] == 1:  # OpenCV takes gray here: GRAY2BGR(A)
+            img = np.repeat(img.reshape(*img.shape[:2], 1), 3, axis=-1)
         out = img[..., list(order)]
         if dcn == 4:  # alpha: the source's, or opaque
             alpha = (

@@ -18,7 +18,7 @@ from cvref.conformance.strategies import images
 # or 4 channels in OpenCV, whatever its name says
 _DEPTHS = ("uint8", "uint16", "float32")
 _CODES: dict[int, tuple[tuple[int, ...], tuple[str, ...]]] = {
-    **{c: ((3, 4), _DEPTHS) for c in (0, 1, 2, 3, 4, 5)},  # BGR(A) <-> RGB(A) orders
+    **{c: ((1, 3, 4), _DEPTHS) for c in (0, 1, 2, 3, 4, 5)},  # orders; gray replicated
     **{c: ((3, 4), _DEPTHS) for c in (6, 7, 10, 11)},  # BGR2GRAY, RGB2GRAY, BGRA/RGBA2GRAY
     **{c: ((1,), _DEPTHS) for c in (8, 9)},  # GRAY2BGR, GRAY2BGRA
     **{c: ((3, 4), _DEPTHS) for c in (36, 37, 82, 83)},  # to YCrCb / YUV
