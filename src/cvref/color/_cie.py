@@ -649,23 +649,19 @@ def _ciede2000_band(
     np.cos(p, p)
     np.multiply(0.17, p, p)
     np.subtract(1, p, h2)
-    np.multiply(2, h1, p)
-    np.multiply(p, _RADIANS, p)
-    np.cos(p, p)
-    np.multiply(0.24, p, p)
-    np.add(h2, p, h2)
-    np.multiply(3, h1, p)
-    np.add(p, 6, p)
-    np.multiply(p, _RADIANS, p)
-    np.cos(p, p)
-    np.multiply(0.32, p, p)
-    np.add(h2, p, h2)
-    np.multiply(4, h1, p)
-    np.subtract(p, 63, p)
-    np.multiply(p, _RADIANS, p)
-    np.cos(p, p)
-    np.multiply(0.20, p, p)
-    np.subtract(h2, p, h2)
+    # + 0.24 cos(2 h) + 0.32 cos(3 h + 6) - 0.20 cos(4 h - 63)
+    for k, shift, weight, combine in (
+        (2, 0, 0.24, np.add),
+        (3, 6, 0.32, np.add),
+        (4, -63, 0.20, np.subtract),
+    ):
+        np.multiply(k, h1, p)
+        if shift:
+            np.add(p, shift, p)  # x + (-63) is x - 63 exactly
+        np.multiply(p, _RADIANS, p)
+        np.cos(p, p)
+        np.multiply(weight, p, p)
+        combine(h2, p, h2)
     np.subtract(h1, 275, p)  # d theta (p)
     np.divide(p, 25, p)
     np.square(p, p)
