@@ -109,6 +109,16 @@ def test_uint16_kernel_vertical_order(interpolation, width):
         assert np.array_equal(ours.resize(img, size, interpolation=interpolation), ref)
 
 
+def _size_form(rng, h, w, most):
+    """(dsize, fx, fy): a random dsize up to `most` a side, or factors (simple ones
+    half of the time), drawn as the two forms cv2.resize takes."""
+    if rng.random() < 0.5:
+        return (int(rng.integers(1, most)), int(rng.integers(1, most))), 0, 0
+    simple = [0.25, 1 / 3, 0.5, 2, 3]
+    fx, fy = (float(rng.choice([*simple, rng.uniform(0.2, 3)])) for _ in "xy")
+    return None, max(fx, 0.51 / w), max(fy, 0.51 / h)
+
+
 def _random_cases(dtype, n, seed):
     """`n` random (image, dsize, fx, fy) of 1 to 8 channels, both size forms."""
     rng = np.random.default_rng(seed)
@@ -116,12 +126,7 @@ def _random_cases(dtype, n, seed):
         h, w = (int(v) for v in rng.integers(1, 40, 2))
         cn = int(rng.integers(1, 9))
         img = _img((h, w) if cn == 1 else (h, w, cn), dtype, int(rng.integers(1 << 30)))
-        if rng.random() < 0.5:
-            yield img, (int(rng.integers(1, 70)), int(rng.integers(1, 70))), 0, 0
-        else:
-            simple = [0.25, 1 / 3, 0.5, 2, 3]
-            fx, fy = (float(rng.choice([*simple, rng.uniform(0.2, 3)])) for _ in "xy")
-            yield img, None, max(fx, 0.51 / w), max(fy, 0.51 / h)
+        yield img, *_size_form(rng, h, w, 70)
 
 
 @pytest.mark.parametrize("interpolation", [0, 1, 2, 3, 4, 5, 6])
@@ -194,12 +199,7 @@ def _nonfinite_cases(dtype, n, seed):
         flat = img.reshape(-1)
         k = 1 if i % 2 else max(1, flat.size // 4)
         flat[rng.integers(0, flat.size, k)] = rng.choice([np.inf, -np.inf, np.nan], k)
-        if rng.random() < 0.5:
-            yield img, (int(rng.integers(1, 25)), int(rng.integers(1, 25))), 0, 0
-        else:
-            simple = [0.25, 1 / 3, 0.5, 2, 3]
-            fx, fy = (float(rng.choice([*simple, rng.uniform(0.2, 3)])) for _ in "xy")
-            yield img, None, max(fx, 0.51 / w), max(fy, 0.51 / h)
+        yield img, *_size_form(rng, h, w, 25)
 
 
 def _ipp_computes(dtype: type, interpolation: int) -> bool:
